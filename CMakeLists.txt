@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(wetdem LANGUAGES C CXX)   # C is needed by FindHDF5 COMPONENTS C
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+option(WETDEM_NATIVE "compile with -march=native (binaries not portable)" OFF)
+option(WETDEM_SANITIZE "address + undefined behaviour sanitizers" OFF)
+
+set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "" FORCE)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "serial HDF5 found (${HDF5_INCLUDE_DIRS}); install libhdf5-openmpi-dev")
+endif()
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+add_library(METIS::METIS UNKNOWN IMPORTED)
+set_target_properties(METIS::METIS PROPERTIES IMPORTED_LOCATION "${METIS_LIBRARY}"
+                      INTERFACE_INCLUDE_DIRECTORIES "${METIS_INCLUDE_DIR}")
+find_package(toml11 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+# Common flags. -ffp-contract=off: no fused multiply-add contraction, so one expression gives
+# the same bits wherever it is inlined (decomposition invariance, issue #7).
+add_library(wetdem_flags INTERFACE)
+target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
+                       $<$<BOOL:${WETDEM_NATIVE}>:-march=native>)
+target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+if(WETDEM_SANITIZE)
+  target_compile_options(wetdem_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(wetdem_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One library per layer; the link graph enforces the direction core <- physics, core <- parallel <- io.
+file(GLOB core_sources CONFIGURE_DEPENDS core/*.cpp)
+add_library(wetdem_core STATIC ${core_sources})
+target_link_libraries(wetdem_core PUBLIC Eigen3::Eigen wetdem_flags)
+
+file(GLOB physics_sources CONFIGURE_DEPENDS physics/*.cpp)
+add_library(wetdem_physics STATIC ${physics_sources})
+target_link_libraries(wetdem_physics PUBLIC wetdem_core)
+
+file(GLOB parallel_sources CONFIGURE_DEPENDS parallel/*.cpp)
+add_library(wetdem_parallel STATIC ${parallel_sources})
+target_link_libraries(wetdem_parallel PUBLIC wetdem_core MPI::MPI_CXX METIS::METIS)
+
+file(GLOB io_sources CONFIGURE_DEPENDS io/*.cpp)
+add_library(wetdem_io STATIC ${io_sources})
+target_link_libraries(wetdem_io PUBLIC wetdem_core wetdem_parallel HDF5::HDF5 toml11::toml11 CLI11::CLI11)
+
+file(GLOB driver_sources CONFIGURE_DEPENDS drivers/*.cpp)
+list(FILTER driver_sources EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(wetdem_drivers STATIC ${driver_sources})
+target_link_libraries(wetdem_drivers PUBLIC wetdem_physics wetdem_parallel wetdem_io)
+
+add_executable(wetdem drivers/main.cpp)
+target_link_libraries(wetdem PRIVATE wetdem_drivers)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,108 @@
+#include "core/particle_store.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace wetdem {
+
+void ParticleStore::resize_all(std::size_t n)
+{
+    for_each_field(~FieldSet{0}, [n](auto& vec) { vec.resize(n); });
+    force.resize(n, Vec3::Zero());
+    torque.resize(n, Vec3::Zero());
+}
+
+std::size_t ParticleStore::add_owned(GlobalId id, const Vec3& pos, const Vec3& vel, const Vec3& w,
+                                     double r, double m, double I, double film_volume)
+{
+    if (num_ghost() != 0) throw std::logic_error("ParticleStore::add_owned: ghosts present");
+    const std::size_t i = size();
+    resize_all(i + 1);
+    gid[i] = id;
+    x[i] = pos;
+    v[i] = vel;
+    omega[i] = w;
+    radius[i] = r;
+    mass[i] = m;
+    inertia[i] = I;
+    film[i] = film_volume;
+    wall_history[i] = WallHistorySet{};
+    num_owned_ = i + 1;
+    return i;
+}
+
+void ParticleStore::clear_ghosts() { resize_all(num_owned_); }
+
+void ParticleStore::resize_ghosts(std::size_t n)
+{
+    if (num_ghost() != 0) throw std::logic_error("ParticleStore::resize_ghosts: ghosts present");
+    resize_all(num_owned_ + n);
+}
+
+void ParticleStore::compact_owned(const std::vector<char>& keep)
+{
+    if (num_ghost() != 0 || keep.size() != num_owned_)
+        throw std::logic_error("ParticleStore::compact_owned: bad mask or ghosts present");
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < num_owned_; ++i) {
+        if (!keep[i]) continue;
+        if (k != i) {
+            for_each_field(~FieldSet{0}, [i, k](auto& vec) { vec[k] = vec[i]; });
+            force[k] = force[i];
+            torque[k] = torque[i];
+        }
+        ++k;
+    }
+    num_owned_ = k;
+    resize_all(k);
+}
+
+void ParticleStore::permute_owned(const std::vector<std::size_t>& order)
+{
+    if (num_ghost() != 0 || order.size() != num_owned_)
+        throw std::logic_error("ParticleStore::permute_owned: bad order or ghosts present");
+    auto apply = [&order](auto& vec) {
+        auto copy = vec;
+        for (std::size_t k = 0; k < order.size(); ++k) vec[k] = copy[order[k]];
+    };
+    for_each_field(~FieldSet{0}, apply);
+    apply(force);
+    apply(torque);
+}
+
+std::size_t ParticleStore::bytes_per_particle(FieldSet set)
+{
+    std::size_t bytes = 0;
+    for_each_field(set, [&bytes](auto& vec) { bytes += sizeof(vec[0]); });
+    return bytes;
+}
+
+void ParticleStore::pack(std::size_t i, FieldSet set, std::vector<std::byte>& buf)
+{
+    for_each_field(set, [i, &buf](auto& vec) {
+        const std::size_t at = buf.size();
+        buf.resize(at + sizeof(vec[i]));
+        std::memcpy(buf.data() + at, &vec[i], sizeof(vec[i]));
+    });
+}
+
+std::size_t ParticleStore::unpack(std::size_t i, FieldSet set, const std::byte* buf,
+                                  std::size_t offset)
+{
+    for_each_field(set, [i, buf, &offset](auto& vec) {
+        std::memcpy(static_cast<void*>(&vec[i]), buf + offset, sizeof(vec[i]));
+        offset += sizeof(vec[i]);
+    });
+    return offset;
+}
+
+std::size_t ParticleStore::unpack_new_owned(const std::byte* buf, std::size_t offset)
+{
+    if (num_ghost() != 0) throw std::logic_error("ParticleStore::unpack_new_owned: ghosts present");
+    const std::size_t i = size();
+    resize_all(i + 1);
+    num_owned_ = i + 1;
+    return unpack(i, k_migrate_fields, buf, offset);
+}
+
+}  // namespace wetdem

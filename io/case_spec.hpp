@@ -1,0 +1,106 @@
+#pragma once
+// The typed content of a case file. io/case_file.cpp fills it from TOML (key names in the
+// comments, e.g. `time.dt`) and refuses unknown keys, wrong types and impossible values;
+// drivers/ turns it into physics parameters. Units: SI, angles in degrees in the file.
+#include "core/vec3.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace wetdem::io {
+
+enum class Scenario { Drum, Box };
+enum class ContactModel { HertzMindlin, LinearSpringDashpot };
+enum class ParticleSource { Lattice, Csv };
+
+/// Elastic and frictional properties of one body kind ([particle] or [wall]).
+struct MaterialSpec {
+    double youngs_modulus = 63e6;   ///< E, Pa              (`youngs_modulus`)
+    double poisson_ratio = 0.21;    ///< nu, -              (`poisson_ratio`)
+    double restitution = 0.9;       ///< e, 0 < e <= 1      (`restitution`)
+    double friction = 0.3;          ///< mu_s, >= 0         (`friction`)
+    double rolling_friction = 0.01; ///< mu_r, >= 0         (`rolling_friction`)
+    // linear spring-dashpot only: give either stiffness or collision_time (> 0)
+    double stiffness = 0.0;         ///< k_n, N/m           (`stiffness`)
+    double collision_time = 0.0;    ///< t_c, s             (`collision_time`)
+    double tangential_stiffness_ratio = 2.0 / 7.0;  ///< k_t / k_n (`tangential_stiffness_ratio`)
+};
+
+struct ParticleSpec {
+    double radius = 1.25e-3;        ///< r, m (lattice source)               (`particle.radius`)
+    double density = 2500.0;        ///< rho, kg/m^3                          (`particle.density`)
+    MaterialSpec material;          ///< the MaterialSpec keys under [particle]
+};
+
+/// Where the initial particles come from ([init]).
+struct InitSpec {
+    ParticleSource source = ParticleSource::Lattice;  ///< "lattice" | "csv"   (`init.source`)
+    std::string csv_file;           ///< header id,x,y,z,vx,vy,vz,wx,wy,wz,radius[,...] (`init.csv_file`), relative to the case file
+    std::int64_t count = 0;         ///< particles to insert; 0 = from fill fraction (`init.count`)
+    double fill_fraction = 0.35;    ///< of the drum volume (drum only)      (`init.fill_fraction`)
+    double packing_fraction = 0.6;  ///< assumed settled packing             (`init.packing_fraction`)
+    double lattice_gap = 0.15e-3;   ///< gap between lattice spheres, m      (`init.lattice_gap`)
+    double jitter = 0.06e-3;        ///< max random offset per coordinate, m (`init.jitter`)
+    double speed = 0.0;             ///< max random initial speed per component, m/s (`init.speed`)
+    std::uint64_t seed = 12345;     ///< random numbers are keyed by (seed, particle id) (`init.seed`)
+};
+
+struct DrumSpec {             // [drum]: axis along y through the origin, end plates at y = +-width/2
+    double radius = 0.0605;   ///< R, m              (`drum.radius`)
+    double width = 0.022;     ///< w, m              (`drum.width`)
+    double rpm = 25.0;        ///< rotation speed after settling, rev/min (`drum.rpm`)
+    double settle_time = 0.125; ///< time at rest before the drum starts to turn, s (`drum.settle_time`)
+};
+
+struct BoxSpec {              // [box]
+    Vec3 lo = Vec3::Zero();                  ///< (`box.lo` = [x, y, z])
+    Vec3 hi = Vec3::Constant(0.05);          ///< (`box.hi`)
+    std::array<bool, 3> periodic{{false, false, false}};  ///< (`box.periodic` = [bool, bool, bool])
+    /// Velocities of the plane walls of the non-periodic directions, in order xlo xhi ylo yhi zlo zhi
+    /// (`box.wall_velocity.xlo` = [vx, vy, vz], ...). A wall moves in its own plane only.
+    std::array<Vec3, 6> wall_velocity{{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(),
+                                       Vec3::Zero(), Vec3::Zero()}};
+};
+
+struct TimeSpec {             // [time]
+    double dt = 2.5e-6;                ///< s, at most k_max_dt_fraction of the Rayleigh time (`time.dt`)
+    double end_time = 1.5;             ///< s (`time.end_time`, or --end-time)
+    double output_interval = 0.01;     ///< s between series rows (`time.output_interval`)
+};
+
+struct NeighborSpec {         // [neighbor]
+    double skin = 0.5e-3;              ///< m (`neighbor.skin`)
+};
+
+struct ParallelSpec {         // [parallel]
+    double rebalance_threshold = 1.1;  ///< re-partition when max/mean owned particles exceeds it (`parallel.rebalance_threshold`)
+    std::int64_t audit_interval = 1000;///< steps between conservation audits (`parallel.audit_interval`)
+    std::int64_t force_rebalance_step = -1;  ///< >= 0: re-partition once at this step (tests) (`parallel.force_rebalance_step`)
+};
+
+struct OutputSpec {           // [output]
+    double progress_interval = 2.0;    ///< wall-clock seconds between progress lines (`output.progress_interval`)
+};
+
+/// Upper bound on dt / t_Rayleigh (Hertz-Mindlin) and on dt / t_c (linear law); larger is refused.
+constexpr double k_max_dt_fraction = 0.2;
+
+struct SimulationSpec {
+    Scenario scenario = Scenario::Drum;       ///< "drum" | "box" (`scenario`)
+    ContactModel contact_model = ContactModel::HertzMindlin;  ///< "hertz_mindlin" | "linear" (`contact.model`)
+    Vec3 gravity = Vec3(0.0, 0.0, -9.81);     ///< m/s^2 (`gravity` = [gx, gy, gz])
+    ParticleSpec particle;
+    MaterialSpec wall;                        ///< [wall]; keys not given default to the particle's
+    InitSpec init;
+    DrumSpec drum;
+    BoxSpec box;
+    TimeSpec time;
+    NeighborSpec neighbor;
+    ParallelSpec parallel;
+    OutputSpec output;
+    std::string case_text;                    ///< the case file as read (plus --set lines), for provenance
+    std::string case_dir;                     ///< directory of the case file (csv paths are relative to it)
+};
+
+}  // namespace wetdem::io

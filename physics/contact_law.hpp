@@ -1,0 +1,52 @@
+#pragma once
+// The contract between the pair loops and the contact laws.
+//
+// The pair loop computes a PairState once per contact and hands it to a law's static
+// evaluate(state, params, history); the law cannot see particle indices or neighbours.
+// Conventions: `normal` is the unit vector from j to i (for a wall, from the wall to the
+// particle); overlap > 0 means the bodies interpenetrate; velocities are those of i relative
+// to j at the contact point. Units: SI.
+#include "core/contact_history.hpp"
+#include "core/vec3.hpp"
+
+#include <type_traits>
+
+namespace wetdem::physics {
+
+struct PairState {
+    Vec3 normal;         ///< unit, from j to i
+    double overlap;      ///< delta = r_i + r_j - |x_i - x_j| (> 0 in contact), m
+    Vec3 v_contact;      ///< relative velocity of i w.r.t. j at the contact point, m/s
+    Vec3 omega_rel;      ///< omega_i - omega_j (for a wall, omega_i - wall angular velocity), rad/s
+    double r_eff;        ///< R* = r_i r_j / (r_i + r_j) (wall: r_i, or its curvature-corrected value), m
+    double m_eff;        ///< m* = m_i m_j / (m_i + m_j) (wall: m_i), kg
+    double branch_i;     ///< distance from centre of i to the contact point, m
+    double branch_j;     ///< distance from centre of j to the contact point (wall: 0), m
+    double dt;           ///< time step, s
+};
+
+/// What a law returns for one contact. Forces on j are -force_on_i (the pair loop applies them).
+struct ContactForce {
+    Vec3 force_on_i = Vec3::Zero();   ///< N
+    Vec3 torque_on_i = Vec3::Zero();  ///< N m
+    Vec3 torque_on_j = Vec3::Zero();  ///< N m
+    double normal_force = 0.0;        ///< repulsive normal force magnitude |F_n| >= 0 (no adhesion), N
+};
+
+/// Compile-time check of the law contract (C++17 stand-in for a concept).
+template <class Law, class = void>
+struct is_contact_law : std::false_type {};
+template <class Law>
+struct is_contact_law<Law, std::void_t<decltype(Law::evaluate(std::declval<const PairState&>(),
+                                                              std::declval<const typename Law::Params&>(),
+                                                              std::declval<ContactHistory&>()))>>
+    : std::bool_constant<std::is_standard_layout_v<typename Law::Params> &&
+                         std::is_same_v<decltype(Law::evaluate(std::declval<const PairState&>(),
+                                                               std::declval<const typename Law::Params&>(),
+                                                               std::declval<ContactHistory&>())),
+                                        ContactForce> &&
+                         noexcept(Law::evaluate(std::declval<const PairState&>(),
+                                                std::declval<const typename Law::Params&>(),
+                                                std::declval<ContactHistory&>()))> {};
+
+}  // namespace wetdem::physics

@@ -1,0 +1,40 @@
+#include "core/particle_store.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace wetdem;
+
+TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every migrated field", "[core]")
+{
+    ParticleStore store;
+    store.add_owned(42, Vec3(1, 2, 3), Vec3(4, 5, 6), Vec3(7, 8, 9), 0.5, 2.0, 0.2, 1e-9);
+    store.wall_history[0][2].tangential_spring = Vec3(1e-6, 0, 0);
+    std::vector<std::byte> buf;
+    store.pack(0, k_migrate_fields, buf);
+    REQUIRE(buf.size() == store.bytes_per_particle(k_migrate_fields));
+
+    ParticleStore other;
+    other.add_owned(7, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 1.0);
+    const std::size_t end = other.unpack_new_owned(buf.data(), 0);
+    REQUIRE(end == buf.size());
+    REQUIRE(other.num_owned() == 2);
+    CHECK(other.gid[1] == 42);
+    CHECK(other.x[1] == Vec3(1, 2, 3));
+    CHECK(other.omega[1] == Vec3(7, 8, 9));
+    CHECK(other.film[1] == 1e-9);
+    CHECK(other.wall_history[1][2].tangential_spring == Vec3(1e-6, 0, 0));
+}
+
+TEST_CASE("Compacting and permuting owned particles keeps each particle's fields together", "[core]")
+{
+    ParticleStore store;
+    for (int k = 0; k < 5; ++k) store.add_owned(100 + k, Vec3(k, 0, 0), Vec3::Zero(), Vec3::Zero(), 1.0 + k, 1.0, 1.0);
+    store.compact_owned({1, 0, 1, 0, 1});
+    REQUIRE(store.num_owned() == 3);
+    CHECK(store.gid[1] == 102);
+    CHECK(store.radius[2] == 5.0);
+    store.permute_owned({2, 0, 1});
+    CHECK(store.gid[0] == 104);
+    CHECK(store.x[0].x() == 4.0);
+    CHECK(store.gid[2] == 102);
+}
