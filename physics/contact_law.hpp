@@ -50,3 +50,27 @@ struct is_contact_law<Law, std::void_t<decltype(Law::evaluate(std::declval<const
                                                 std::declval<ContactHistory&>()))> {};
 
 }  // namespace wetdem::physics
+
+namespace wetdem::physics {
+
+/// Pair state of two spheres from i's and j's kinematics; d = x_i - x_j (minimum image already
+/// applied by the caller). Branch lengths are r - overlap/2. \pre |d| > 0
+inline PairState make_sphere_pair_state(const Vec3& d, const Vec3& v_i, const Vec3& v_j,
+                                        const Vec3& omega_i, const Vec3& omega_j, double r_i,
+                                        double r_j, double m_i, double m_j, double dt) noexcept
+{
+    PairState s;
+    const double dist = d.norm();
+    s.normal = d / dist;
+    s.overlap = r_i + r_j - dist;
+    s.branch_i = r_i - 0.5 * s.overlap;
+    s.branch_j = r_j - 0.5 * s.overlap;
+    s.v_contact = v_i - v_j - (s.branch_i * omega_i + s.branch_j * omega_j).cross(s.normal);
+    s.omega_rel = omega_i - omega_j;
+    s.r_eff = r_i * r_j / (r_i + r_j);
+    s.m_eff = m_i * m_j / (m_i + m_j);
+    s.dt = dt;
+    return s;
+}
+
+}  // namespace wetdem::physics
