@@ -1,0 +1,81 @@
+#include "core/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace wetdem {
+
+CellGrid::CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic)
+    : lo_(lo), hi_(hi), length_(hi - lo), periodic_(periodic)
+{
+    if (!(min_cell_size > 0.0)) throw std::invalid_argument("CellGrid: cell size must be positive");
+    for (int k = 0; k < 3; ++k) {
+        if (!(hi[k] > lo[k])) throw std::invalid_argument("CellGrid: hi must exceed lo in every direction");
+        n_[k] = std::max(1, static_cast<int>(std::floor(length_[k] / min_cell_size)));
+        if (periodic_[k] && n_[k] < 3)
+            throw std::invalid_argument("CellGrid: a periodic direction must be at least 3 interaction ranges long (" +
+                                        std::to_string(length_[k]) + " m < 3 x " + std::to_string(min_cell_size) + " m)");
+        h_[k] = length_[k] / n_[k];
+    }
+}
+
+std::array<int, 3> CellGrid::coords_of(const Vec3& x) const noexcept
+{
+    std::array<int, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+        const double t = std::floor((x[k] - lo_[k]) / h_[k]);
+        // NaN and far-away points land in a boundary cell; audits report non-finite values.
+        c[k] = t >= n_[k] ? n_[k] - 1 : (t >= 0.0 ? static_cast<int>(t) : 0);
+    }
+    return c;
+}
+
+std::array<int, 3> CellGrid::coords(int cell) const noexcept
+{
+    return {cell % n_[0], (cell / n_[0]) % n_[1], cell / (n_[0] * n_[1])};
+}
+
+int CellGrid::neighbor_cells(int cell, std::array<int, 27>& out) const noexcept
+{
+    const auto c = coords(cell);
+    int count = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                std::array<int, 3> m{c[0] + dx, c[1] + dy, c[2] + dz};
+                bool inside = true;
+                for (int k = 0; k < 3; ++k) {
+                    if (m[k] >= 0 && m[k] < n_[k]) continue;
+                    if (!periodic_[k]) { inside = false; break; }
+                    m[k] = (m[k] + n_[k]) % n_[k];
+                }
+                if (!inside) continue;
+                const int idx = index(m);
+                if (std::find(out.begin(), out.begin() + count, idx) == out.begin() + count) out[count++] = idx;
+            }
+    return count;
+}
+
+Vec3 CellGrid::wrap(Vec3 x) const noexcept
+{
+    for (int k = 0; k < 3; ++k) {
+        if (!periodic_[k]) continue;
+        if (x[k] >= hi_[k]) x[k] -= length_[k];
+        else if (x[k] < lo_[k]) x[k] += length_[k];
+    }
+    return x;
+}
+
+Vec3 CellGrid::minimum_image(Vec3 d) const noexcept
+{
+    for (int k = 0; k < 3; ++k) {
+        if (!periodic_[k]) continue;
+        if (d[k] > 0.5 * length_[k]) d[k] -= length_[k];
+        else if (d[k] < -0.5 * length_[k]) d[k] += length_[k];
+    }
+    return d;
+}
+
+}  // namespace wetdem

@@ -1,0 +1,43 @@
+#pragma once
+// Verlet neighbour list with a skin, as a half list of pairs in canonical orientation.
+//
+// Pair p joins particles first[p] and second[p] (local indices) with gid[first] < gid[second],
+// listed when |x_i - x_j| < r_i + r_j + margin (margin = skin + any extra interaction range,
+// e.g. the liquid-bridge rupture distance). Owned-owned pairs appear once, owned-ghost pairs
+// once on each rank that sees them, ghost-ghost pairs never. For every owned particle the list
+// also keeps its incident pairs sorted by the partner's global id: summing pair results in that
+// order makes a particle's force independent of storage order and of the decomposition.
+// The list stays valid while no particle has moved more than skin/2 since the build.
+#include "core/cell_grid.hpp"
+#include "core/particle_store.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace wetdem {
+
+struct Incidence {
+    std::uint32_t pair;    ///< index into the pair arrays
+    std::uint32_t is_first;///< 1 if this particle is first[pair] (lower gid), else 0
+};
+
+class NeighborList {
+public:
+    /// Rebuilds from scratch. \pre store holds owned particles and ghosts, all inside `grid`.
+    void build(const ParticleStore& store, const CellGrid& grid, double margin);
+
+    [[nodiscard]] std::size_t num_pairs() const noexcept { return first.size(); }
+
+    /// Incident pairs of owned particle i, sorted by partner gid.
+    [[nodiscard]] const Incidence* incident_begin(std::size_t i) const noexcept { return incidence.data() + offset[i]; }
+    [[nodiscard]] const Incidence* incident_end(std::size_t i) const noexcept { return incidence.data() + offset[i + 1]; }
+
+    std::vector<std::uint32_t> first, second;  ///< pair ends, gid[first] < gid[second]
+    std::vector<std::uint32_t> offset;         ///< CSR offsets into `incidence`, size num_owned + 1
+    std::vector<Incidence> incidence;
+
+private:
+    std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;  // binning scratch, reused
+};
+
+}  // namespace wetdem

@@ -1,0 +1,30 @@
+#pragma once
+// Conservation audits, run every N steps on all ranks together:
+//  - no particle lost or duplicated: the global count and an id checksum (sum over particles of
+//    a 64-bit mix of the id, wrapping; exact and independent of order) equal their start values;
+//  - no NaN or infinity in position, velocity, angular velocity, force, torque or film.
+// A failure gives every rank the same one-line message naming the step and the particle.
+#include "core/particle_store.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace wetdem::parallel {
+
+struct ParticleCensus {
+    std::int64_t count = 0;
+    std::uint64_t id_checksum = 0;
+    bool operator==(const ParticleCensus& o) const noexcept { return count == o.count && id_checksum == o.id_checksum; }
+};
+
+/// Global count and id checksum of the owned particles. Collective.
+[[nodiscard]] ParticleCensus take_census(const ParticleStore& store, MPI_Comm comm);
+
+/// Returns the failure message (identical on every rank), or nothing when all is well. Collective.
+[[nodiscard]] std::optional<std::string> audit_particles(const ParticleStore& store, const ParticleCensus& expected,
+                                                         std::int64_t step, MPI_Comm comm);
+
+}  // namespace wetdem::parallel

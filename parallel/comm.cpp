@@ -1,0 +1,66 @@
+#include "parallel/comm.hpp"
+
+#include <cstdio>
+
+namespace wetdem::parallel {
+
+int rank(MPI_Comm comm)
+{
+    int r = 0;
+    check_mpi(MPI_Comm_rank(comm, &r), "MPI_Comm_rank");
+    return r;
+}
+
+int size(MPI_Comm comm)
+{
+    int s = 1;
+    check_mpi(MPI_Comm_size(comm, &s), "MPI_Comm_size");
+    return s;
+}
+
+void check_mpi(int rc, const char* what)
+{
+    if (rc == MPI_SUCCESS) return;
+    char text[MPI_MAX_ERROR_STRING] = {};
+    int len = 0;
+    MPI_Error_string(rc, text, &len);
+    std::fprintf(stderr, "wetdem: error: %s failed: %s\n", what, text);
+    MPI_Abort(MPI_COMM_WORLD, 3);
+}
+
+void broadcast(std::string& text, int root, MPI_Comm comm)
+{
+    std::vector<char> chars(text.begin(), text.end());
+    broadcast(chars, root, comm);
+    text.assign(chars.begin(), chars.end());
+}
+
+std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector<std::byte>>& send, MPI_Comm comm)
+{
+    const int n = size(comm);
+    std::vector<long long> send_count(n), recv_count(n);
+    for (int r = 0; r < n; ++r) send_count[r] = static_cast<long long>(send[r].size());
+    check_mpi(MPI_Alltoall(send_count.data(), 1, MPI_LONG_LONG, recv_count.data(), 1, MPI_LONG_LONG, comm),
+              "MPI_Alltoall");
+    std::vector<std::vector<std::byte>> recv(n);
+    std::vector<MPI_Request> requests;
+    requests.reserve(2 * static_cast<std::size_t>(n));
+    constexpr int tag = 7001;
+    for (int r = 0; r < n; ++r) {
+        recv[r].resize(static_cast<std::size_t>(recv_count[r]));
+        if (recv_count[r] == 0) continue;
+        requests.emplace_back();
+        check_mpi(MPI_Irecv(recv[r].data(), static_cast<int>(recv_count[r]), MPI_BYTE, r, tag, comm, &requests.back()),
+                  "MPI_Irecv");
+    }
+    for (int r = 0; r < n; ++r) {
+        if (send_count[r] == 0) continue;
+        requests.emplace_back();
+        check_mpi(MPI_Isend(send[r].data(), static_cast<int>(send_count[r]), MPI_BYTE, r, tag, comm, &requests.back()),
+                  "MPI_Isend");
+    }
+    check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    return recv;
+}
+
+}  // namespace wetdem::parallel

@@ -1,0 +1,44 @@
+#pragma once
+// Ghost (halo) exchange. A rank sends each owned particle as a ghost to every other rank that
+// owns a cell in the 3x3x3 block around the particle's cell; the cell edge is at least the
+// interaction range, so every partner of an owned particle is then present locally.
+//
+// build() runs at each neighbour-list rebuild: it decides the exports, sends the full ghost
+// fields and appends the imports after the owned particles, grouped by source rank. update()
+// runs every other step: it refreshes the moving fields of the same ghosts, in the same order.
+// The plan knows local indices, ranks and bytes only, never physics.
+#include "core/cell_grid.hpp"
+#include "core/particle_store.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace wetdem::parallel {
+
+class Halo {
+public:
+    /// \pre store has no ghosts; cell_owner[c] is the rank owning cell c (same on all ranks)
+    /// \post store holds the ghosts after its owned particles. Collective.
+    void build(ParticleStore& store, const CellGrid& grid, const std::vector<int>& cell_owner, MPI_Comm comm);
+
+    /// \pre build() was called and owned particles were not reordered since
+    /// \post every ghost holds its owner's current position, velocity, angular velocity and film.
+    void update(ParticleStore& store) const;
+
+    [[nodiscard]] std::size_t num_export() const noexcept;
+    [[nodiscard]] std::size_t bytes_per_update() const noexcept { return num_export() * update_bytes_; }
+    [[nodiscard]] std::size_t num_neighbor_ranks() const noexcept { return send_ranks_.size(); }
+
+private:
+    MPI_Comm comm_ = MPI_COMM_NULL;
+    std::vector<int> send_ranks_, recv_ranks_;
+    std::vector<std::vector<std::uint32_t>> send_index_;  // per send rank, local indices
+    std::vector<std::size_t> recv_first_, recv_count_;    // per recv rank, ghost slots
+    std::size_t update_bytes_ = 0;
+    mutable std::vector<std::vector<std::byte>> send_buf_, recv_buf_;
+    mutable std::vector<MPI_Request> requests_;
+};
+
+}  // namespace wetdem::parallel
