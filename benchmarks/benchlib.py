@@ -1,0 +1,367 @@
+#!/usr/bin/python3
+"""Helpers for benchmarks/run (stdlib only, run with /usr/bin/python3).
+
+    benchlib.py loop LOG                 -> "loop_s steps atoms procs" of the last "Loop time" line
+    benchlib.py version LOG              -> the program's banner line (LAMMPS / LIGGGHTS version)
+    benchlib.py thermo LOG               -> "step kinetic_energy" of the last thermo row
+    benchlib.py data2csv DATA CSV        -> LAMMPS/LIGGGHTS 'sphere' data file to wetdem's CSV
+                                            (id,x,y,z,vx,vy,vz,wx,wy,wz,radius); prints the count
+    benchlib.py summary JSON             -> "particle_steps_per_second particles" of a wetdem run
+    benchlib.py merge MAIN.tsv NEW.tsv [--drop CODE]...
+                                         -> replace MAIN's rows of the codes in NEW (and of every
+                                            --drop CODE) by NEW's rows
+    benchlib.py report TSV OUT.md [--title T] [--meta KEY=VALUE]...
+                                         -> print the table, write the Markdown report
+"""
+import argparse
+import collections
+import csv
+import datetime
+import json
+import os
+import platform
+import re
+import statistics
+import subprocess
+import sys
+
+LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+COLUMNS = ["code", "ranks", "rep", "steps", "particles", "loop_s", "ps_per_s",
+           "date_utc", "load1", "start_state", "version", "command", "priority"]
+CODES = ["wetdem", "LIGGGHTS", "LAMMPS"]
+# The peers' own steady-flow row (../shared/peers/RESULTS.md, t = 1.5 s, 20k steps, 1 run each).
+PEER_REFERENCE = {("LIGGGHTS", 1): 2.89e6, ("LIGGGHTS", 2): 5.44e6,
+                  ("LAMMPS", 1): 4.21e6, ("LAMMPS", 2): 7.72e6}
+
+
+def die(msg):
+    print("benchlib: " + msg, file=sys.stderr)
+    sys.exit(1)
+
+
+# ---- log and data files -------------------------------------------------------------------
+
+def cmd_loop(args):
+    last = None
+    with open(args.log, errors="replace") as f:
+        for line in f:
+            m = LOOP.search(line)
+            if m:
+                last = m
+    if not last:
+        die("no 'Loop time' line in " + args.log)
+    print(last.group(1), last.group(3), last.group(4), last.group(2))
+
+
+def cmd_version(args):
+    with open(args.log, errors="replace") as f:
+        for line in f:
+            if line.startswith(("LAMMPS (", "LIGGGHTS (")):
+                print(line.strip())
+                return
+    print("unknown")
+
+
+def cmd_thermo(args):
+    """Last data row below a thermo header that starts with 'Step' and has a 'KinEng' column."""
+    cols, last = None, None
+    with open(args.log, errors="replace") as f:
+        for line in f:
+            words = line.split()
+            if words and words[0] == "Step":
+                cols = words
+                continue
+            if cols and len(words) == len(cols):
+                try:
+                    vals = [float(w) for w in words]
+                except ValueError:
+                    cols = None
+                    continue
+                last = dict(zip(cols, vals))
+            elif cols and not line.startswith("WARNING"):
+                cols = None
+    if not last:
+        die("no thermo rows in " + args.log)
+    ke = last.get("KinEng", float("nan"))
+    print(int(last["Step"]), "%.6e" % ke)
+
+
+def cmd_data2csv(args):
+    """Atoms (sphere style: id type diameter density x y z [ix iy iz]) + Velocities
+    (id vx vy vz wx wy wz) -> CSV sorted by id."""
+    atoms, vel, section = {}, {}, None
+    with open(args.data) as f:
+        for line in f:
+            body = line.split("#", 1)[0].strip()
+            if not body:
+                continue
+            head = body.split()[0]
+            if head in ("Atoms", "Velocities"):
+                section = head
+                continue
+            if head[0].isalpha():          # another section (Masses, Bonds, ...) or header line
+                section = None
+                continue
+            if section == "Atoms":
+                w = body.split()
+                if len(w) < 7:
+                    die("unexpected Atoms line (need id type diameter density x y z): " + body)
+                atoms[int(w[0])] = (float(w[4]), float(w[5]), float(w[6]), 0.5 * float(w[2]))
+            elif section == "Velocities":
+                w = body.split()
+                if len(w) < 7:
+                    die("unexpected Velocities line (need id vx vy vz wx wy wz): " + body)
+                vel[int(w[0])] = tuple(float(v) for v in w[1:7])
+    if not atoms:
+        die("no Atoms section in " + args.data)
+    with open(args.csv, "w") as f:
+        f.write("id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n")
+        for i in sorted(atoms):
+            x, y, z, r = atoms[i]
+            v = vel.get(i, (0.0,) * 6)
+            f.write("%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n"
+                    % ((i, x, y, z) + v + (r,)))
+    print(len(atoms))
+
+
+def find_key(obj, keys):
+    if isinstance(obj, dict):
+        for k in keys:
+            v = obj.get(k)
+            if isinstance(v, (int, float)) and not isinstance(v, bool):
+                return v
+        for v in obj.values():
+            found = find_key(v, keys)
+            if found is not None:
+                return found
+    return None
+
+
+def cmd_summary(args):
+    try:
+        with open(args.json) as f:
+            s = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        die("cannot read %s: %s" % (args.json, e))
+    ps = find_key(s, ["particle_steps_per_second"])
+    if ps is None:
+        die("no particle_steps_per_second in " + args.json)
+    n = find_key(s, ["particles", "num_particles", "n_particles", "particle_count"])
+    print("%.6e" % ps, int(n) if n is not None else 0)
+
+
+# ---- results table ------------------------------------------------------------------------
+
+def read_tsv(path):
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f, delimiter="\t"))
+
+
+def write_tsv(path, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS, delimiter="\t", lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: r.get(k, "") for k in COLUMNS})
+    os.replace(tmp, path)
+
+
+def cmd_merge(args):
+    new = read_tsv(args.new)
+    codes = {r["code"] for r in new} | set(args.drop)
+    kept = [r for r in read_tsv(args.main) if r["code"] not in codes]
+    write_tsv(args.main, kept + new)
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def fmt(x):
+    return "%.3g" % x if x is not None else "-"
+
+
+def summarize(rows):
+    """{(code, ranks): dict(median, lo, hi, n, steps, particles, rows)}"""
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["code"], int(r["ranks"]))].append(r)
+    out = {}
+    for key, rs in groups.items():
+        v = [float(r["ps_per_s"]) for r in rs]
+        out[key] = dict(median=statistics.median(v), lo=min(v), hi=max(v), n=len(v),
+                        steps=sorted({r["steps"] for r in rs}),
+                        particles=sorted({r["particles"] for r in rs}), rows=rs)
+    return out
+
+
+def cmd_report(args):
+    rows = read_tsv(args.tsv)
+    meta = dict(kv.split("=", 1) for kv in args.meta)
+    stats = summarize(rows)
+    ranks = sorted({k[1] for k in stats})
+    codes = [c for c in CODES if any(k[0] == c for k in stats)]
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    try:
+        nproc = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
+    except OSError:
+        nproc = str(os.cpu_count())
+
+    # Plain-text table for the terminal.
+    print("\n%-9s %5s %4s  %-10s %-23s %s" % ("code", "ranks", "runs", "median", "(min - max)",
+                                            "particle-steps/s"))
+    for c in codes:
+        for k in ranks:
+            s = stats.get((c, k))
+            if s:
+                print("%-9s %5d %4d  %-10s (%s - %s)" % (c, k, s["n"], fmt(s["median"]),
+                                                        fmt(s["lo"]), fmt(s["hi"])))
+    ratio_lines = []
+    for k in ranks:
+        w = stats.get(("wetdem", k))
+        parts = []
+        for peer in ("LIGGGHTS", "LAMMPS"):
+            p = stats.get((peer, k))
+            parts.append("%.2f" % (w["median"] / p["median"]) if w and p else "-")
+        ratio_lines.append((k, parts[0], parts[1]))
+    print("\nratios of medians: ranks  wetdem/LIGGGHTS  wetdem/LAMMPS")
+    for k, a, b in ratio_lines:
+        print("                   %5d  %15s  %13s" % (k, a, b))
+
+    # Markdown report.
+    L = []
+    L.append("# %s" % (args.title or "Throughput: wetdem against LIGGGHTS and LAMMPS (rotating drum)"))
+    L.append("")
+    if meta.get("mode") == "quick":
+        L.append("**QUICK MODE: a test of the benchmark script, not a measurement.** Short windows from")
+        L.append("a start state that has not settled (the lattice is still falling, with few contacts),")
+        L.append("so the numbers are not comparable with a full run or with the peers' RESULTS.md.")
+        L.append("")
+    L.append("Written by `benchmarks/run` on %s." % now)
+    L.append("")
+    L.append("## Machine")
+    L.append("- `nproc`: %s; CPU: %s" % (nproc, cpu_model()))
+    L.append("- kernel %s; sched_autogroup_enabled = %s"
+             % (platform.release(), meta.get("autogroup_enabled", "?")))
+    for c in codes:
+        pr = sorted({r.get("priority") or "not recorded" for r in rows if r["code"] == c})
+        L.append("- %s timed with: %s" % (c, "; ".join(pr)))
+    L.append("")
+    L.append("## What was timed")
+    L.append("- Drum of `../shared/peers` (R = 60.5 mm, w = 22 mm, axis y, gravity -z, 25 RPM,")
+    L.append("  N = 6494 spheres of r = 1.25 mm, E = 63 MPa, e = 0.9, mu_s = 0.3, mu_r = 0.01,")
+    L.append("  dt = %s s)." % meta.get("dt", "2.5e-6"))
+    if "state" in meta:
+        L.append("- Start state: %s" % meta["state"])
+    L.append("- Each window: a separate run of N steps from the start state; throughput =")
+    L.append("  particles x steps / loop time. LIGGGHTS and LAMMPS: the `Loop time` of the second")
+    L.append("  `run` of the peers' `in.drum_run` (after 1000 untimed warm-up steps). wetdem:")
+    L.append("  `particle_steps_per_second` of the run's `summary.json`.")
+    L.append("- Median over the windows, min - max in brackets.")
+    L.append("")
+    L.append("## Commands")
+    L.append("```")
+    for line in meta.get("commands", "").split(" ;; "):
+        if line.strip():
+            L.append(line.strip())
+    seen = set()
+    for c in codes:
+        for k in ranks:
+            s = stats.get((c, k))
+            if s and (c, k) not in seen:
+                seen.add((c, k))
+                L.append("# %s, %d rank(s), window 1:" % (c, k))
+                L.append(s["rows"][0]["command"])
+    L.append("```")
+    L.append("")
+    L.append("## Particle-timesteps per second")
+    L.append("")
+    head = "| code | version | " + " | ".join("%d rank%s" % (k, "" if k == 1 else "s")
+                                              for k in ranks) + " | steps/window | particles |"
+    L.append(head)
+    L.append("|" + "---|" * (len(ranks) + 4))
+    for c in CODES:
+        cells = []
+        ver = "-"
+        steps, parts = set(), set()
+        for k in ranks:
+            s = stats.get((c, k))
+            if s:
+                cells.append("%s (%s - %s), %d runs" % (fmt(s["median"]), fmt(s["lo"]),
+                                                        fmt(s["hi"]), s["n"]))
+                ver = s["rows"][0]["version"] or "-"
+                steps.update(s["steps"])
+                parts.update(s["particles"])
+            else:
+                cells.append("not measured")
+        L.append("| %s | %s | %s | %s | %s |" % (c, ver, " | ".join(cells),
+                                                  ", ".join(sorted(steps)) or "-",
+                                                  ", ".join(sorted(parts)) or "-"))
+    L.append("")
+    L.append("Ratios of the medians (above 1: wetdem is faster):")
+    L.append("")
+    L.append("| ranks | wetdem / LIGGGHTS | wetdem / LAMMPS |")
+    L.append("|---|---|---|")
+    for k, a, b in ratio_lines:
+        L.append("| %d | %s | %s |" % (k, a, b))
+    L.append("")
+    ref = ", ".join("%s %d rank%s %.3g" % (c, k, "" if k == 1 else "s", v)
+                    for (c, k), v in sorted(PEER_REFERENCE.items()))
+    L.append("For reference, the peers' own steady-flow row (`../shared/peers/RESULTS.md`, t = 1.5 s,")
+    L.append("one 20k-step window each): %s." % ref)
+    L.append("")
+    L.append("## Every window")
+    L.append("")
+    L.append("| code | ranks | window | steps | particles | loop (s) | particle-steps/s | load (1 min) | date (UTC) |")
+    L.append("|---|---|---|---|---|---|---|---|---|")
+    for c in CODES:
+        for r in sorted((r for r in rows if r["code"] == c),
+                        key=lambda r: (int(r["ranks"]), int(r["rep"]))):
+            L.append("| %s | %s | %s | %s | %s | %s | %.3g | %s | %s |"
+                     % (c, r["ranks"], r["rep"], r["steps"], r["particles"], r["loop_s"] or "-",
+                        float(r["ps_per_s"]), r["load1"], r["date_utc"]))
+    L.append("")
+    if meta.get("notes"):
+        L.append("## Notes")
+        for n in meta["notes"].split(" ;; "):
+            if n.strip():
+                L.append("- " + n.strip())
+        L.append("")
+    tmp = args.out + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(L))
+    os.replace(tmp, args.out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description="helpers for benchmarks/run")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    p = sub.add_parser("loop"); p.add_argument("log"); p.set_defaults(f=cmd_loop)
+    p = sub.add_parser("version"); p.add_argument("log"); p.set_defaults(f=cmd_version)
+    p = sub.add_parser("thermo"); p.add_argument("log"); p.set_defaults(f=cmd_thermo)
+    p = sub.add_parser("data2csv"); p.add_argument("data"); p.add_argument("csv")
+    p.set_defaults(f=cmd_data2csv)
+    p = sub.add_parser("summary"); p.add_argument("json"); p.set_defaults(f=cmd_summary)
+    p = sub.add_parser("merge"); p.add_argument("main"); p.add_argument("new")
+    p.add_argument("--drop", action="append", default=[], help="also remove this code's old rows")
+    p.set_defaults(f=cmd_merge)
+    p = sub.add_parser("report"); p.add_argument("tsv"); p.add_argument("out")
+    p.add_argument("--title", default="")
+    p.add_argument("--meta", action="append", default=[], help="KEY=VALUE")
+    p.set_defaults(f=cmd_report)
+    args = ap.parse_args()
+    args.f(args)
+
+
+if __name__ == "__main__":
+    main()
