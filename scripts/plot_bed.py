@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Plot a wetdem drum run: the bed cross-section and the kinetic energy over time.
 
-    /usr/bin/python3 scripts/plot_bed.py RUN_DIR [--radius R] [--color speed|film] [--out-dir DIR]
+    /usr/bin/python3 scripts/plot_bed.py RUN_DIR [--radius R | --case CASE.toml] [--color speed|film]
+                                         [--out-dir DIR]
 
 Reads RUN_DIR/final.csv (header id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film), RUN_DIR/series.csv
 (columns include time and kinetic_energy) and, if present, RUN_DIR/summary.json.
@@ -10,7 +11,8 @@ Writes RUN_DIR/bed.png and RUN_DIR/kinetic_energy.png (or into --out-dir) and pr
 The drum axis is y, gravity points along -z and the drum centre is the origin, so the bed is drawn
 in the x-z plane: every particle as a circle of its own radius (all axial positions overlaid, the
 nearest to the viewer on top), coloured by its speed |v|, with the drum outline. The drum radius
-comes from --radius, else from summary.json, else 0.0605 m (the reference drum).
+comes from --radius, else from summary.json, else from drum.radius of --case, else 0.0605 m (the
+reference drum).
 
 Use /usr/bin/python3: the python3 found first on PATH may lack matplotlib.
 """
@@ -83,6 +85,22 @@ def drum_radius_from_summary(summary):
     return find_number(summary, ["drum_radius", "drum_radius_m"])
 
 
+def drum_radius_from_case(path):
+    """drum.radius of a case file, or None (no such key, or no tomllib before Python 3.11)."""
+    try:
+        import tomllib
+    except ImportError:
+        return None
+    try:
+        with open(path, "rb") as f:
+            case = tomllib.load(f)
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        print("plot_bed: ignoring case file %s (%s)" % (path, e), file=sys.stderr)
+        return None
+    r = case.get("drum", {}).get("radius")
+    return float(r) if isinstance(r, (int, float)) and not isinstance(r, bool) else None
+
+
 def plot_bed(final, path_png, radius, color, title):
     x, y, z, r = final["x"], final["y"], final["z"], final["radius"]
     if color == "speed":
@@ -141,6 +159,8 @@ def main():
     ap.add_argument("run_dir", help="output directory of a wetdem run (--out DIR)")
     ap.add_argument("--radius", type=float, default=None,
                     help="drum radius in m (default: from summary.json, else %g)" % DEFAULT_RADIUS)
+    ap.add_argument("--case", default=None,
+                    help="case file (TOML) whose drum.radius is used when summary.json has none")
     ap.add_argument("--color", choices=["speed", "film"], default="speed",
                     help="what the circles' colour shows (default speed)")
     ap.add_argument("--out-dir", default=None, help="where to write the PNGs (default RUN_DIR)")
@@ -162,7 +182,11 @@ def main():
                 print("plot_bed: ignoring unreadable %s (%s)" % (summary_path, e), file=sys.stderr)
     radius = args.radius
     if radius is None:
-        radius = drum_radius_from_summary(summary) or DEFAULT_RADIUS
+        radius = drum_radius_from_summary(summary)
+    if radius is None and args.case:
+        radius = drum_radius_from_case(args.case)
+    if radius is None:
+        radius = DEFAULT_RADIUS
 
     final = read_csv_columns(final_path)
     require(final, ["x", "y", "z", "vx", "vy", "vz", "radius"]
@@ -178,7 +202,7 @@ def main():
     t_end = series["time"][-1] if len(series["time"]) else float("nan")
     run_name = os.path.basename(os.path.normpath(args.run_dir))
     plot_bed(final, bed_png, radius, args.color,
-             "%s: %d particles, t = %.3f s\ndrum R = %.1f mm, seen along its axis (y)"
+             "%s: %d particles, t = %.4g s\ndrum R = %.1f mm, seen along its axis (y)"
              % (run_name, len(final["x"]), t_end, radius * 1e3))
     plot_energy(series, ke_png, "%s: kinetic energy" % run_name)
     print(bed_png)
