@@ -1,0 +1,49 @@
+#include "io/command_line.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <sstream>
+
+namespace wetdem::io {
+
+std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, int& exit_code)
+{
+    CommandLine cl;
+    double end_time = 0.0;
+
+    CLI::App app{"wetdem: discrete element simulation of wet granular matter", "wetdem"};
+    app.add_option("case", cl.case_path, "case file (TOML)")->required()->type_name("CASE.toml");
+    app.add_option("--set", cl.overrides,
+                   "override a case key, e.g. --set drum.rpm=45 or --set contact.model=linear (repeatable)")
+        ->type_name("KEY=VALUE")
+        ->allow_extra_args(false)
+        ->check(CLI::Validator(
+            [](std::string& s) { return s.find('=') == std::string::npos ? "expected KEY=VALUE, got '" + s + "'" : std::string(); },
+            "KEY=VALUE"));
+    app.add_option("--out", cl.out_dir, "output directory (created if missing)")->capture_default_str();
+    auto* end_opt = app.add_option("--end-time", end_time, "simulated end time, s (replaces time.end_time)")
+                        ->type_name("SECONDS")
+                        ->check(CLI::NonNegativeNumber);
+    app.add_option("--restart", cl.restart, "resume from a checkpoint or a particle CSV file")
+        ->type_name("FILE")
+        ->check(CLI::ExistingFile);
+    app.add_flag("--profile", cl.profile, "print a timing breakdown at the end");
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        if (rank == 0) {
+            exit_code = app.exit(e, std::cout, std::cerr);
+        } else {
+            std::ostringstream sink;  // other ranks stay silent but return the same code
+            exit_code = app.exit(e, sink, sink);
+        }
+        return std::nullopt;
+    }
+    if (end_opt->count() > 0) cl.end_time = end_time;
+    exit_code = 0;
+    return cl;
+}
+
+}  // namespace wetdem::io
