@@ -1,6 +1,7 @@
 #include "parallel/audit.hpp"
 
 #include "parallel/comm.hpp"
+#include "core/keyed_random.hpp"
 
 #include <cmath>
 #include <limits>
@@ -8,14 +9,6 @@
 namespace wetdem::parallel {
 
 namespace {
-
-std::uint64_t mix(std::uint64_t z)  // splitmix64 finaliser
-{
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
 
 bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
 
@@ -37,7 +30,7 @@ ParticleCensus take_census(const ParticleStore& store, MPI_Comm comm)
 {
     ParticleCensus c;
     c.count = static_cast<std::int64_t>(store.num_owned());
-    for (std::size_t i = 0; i < store.num_owned(); ++i) c.id_checksum += mix(store.gid[i]);
+    for (std::size_t i = 0; i < store.num_owned(); ++i) c.id_checksum += mix64(store.gid[i]);
     c.count = allreduce(c.count, Op::Sum, comm);
     c.id_checksum = allreduce(c.id_checksum, Op::Sum, comm);
     return c;

@@ -63,4 +63,20 @@ std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector
     return recv;
 }
 
+std::vector<std::byte> gather_bytes(const std::vector<std::byte>& mine, int root, MPI_Comm comm)
+{
+    const int n = size(comm);
+    int count = static_cast<int>(mine.size());
+    std::vector<int> counts(n), displs(n, 0);
+    check_mpi(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm), "MPI_Gather");
+    std::vector<std::byte> all;
+    if (rank(comm) == root) {
+        for (int r = 1; r < n; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+        all.resize(static_cast<std::size_t>(displs[n - 1] + counts[n - 1]));
+    }
+    check_mpi(MPI_Gatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, root, comm),
+              "MPI_Gatherv");
+    return all;
+}
+
 }  // namespace wetdem::parallel

@@ -66,4 +66,7 @@ void broadcast(std::string& text, int root, MPI_Comm comm);
 [[nodiscard]] std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector<std::byte>>& send,
                                                                  MPI_Comm comm);
 
+/// Gathers every rank's bytes on root, in rank order (empty elsewhere). Collective.
+[[nodiscard]] std::vector<std::byte> gather_bytes(const std::vector<std::byte>& mine, int root, MPI_Comm comm);
+
 }  // namespace wetdem::parallel

@@ -1,0 +1,143 @@
+#include "drivers/scenario.hpp"
+
+#include "core/keyed_random.hpp"
+#include "io/case_file.hpp"
+#include "io/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+namespace wetdem::drivers {
+
+namespace {
+
+constexpr double k_pi = 3.14159265358979323846;
+
+/// How far a sphere may start inside a wall, as a fraction of its radius.
+constexpr double k_max_initial_wall_overlap = 0.1;
+
+std::int64_t particle_count(const io::SimulationSpec& spec)
+{
+    if (spec.init.count > 0) return spec.init.count;
+    const double r = spec.particle.radius;
+    const double solid = spec.scenario == io::Scenario::Drum
+                             ? spec.init.fill_fraction * k_pi * spec.drum.radius * spec.drum.radius * spec.drum.width
+                             : spec.init.fill_fraction * (spec.box.hi - spec.box.lo).prod();
+    return std::llround(solid * spec.init.packing_fraction / (4.0 / 3.0 * k_pi * r * r * r));
+}
+
+/// Lattice sites inside the container, sorted bottom-up (then x, then y).
+std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec)
+{
+    const double r = spec.particle.radius, s = 2.0 * r + spec.init.lattice_gap, jit = spec.init.jitter;
+    const double margin = spec.init.lattice_gap + jit;
+    std::vector<std::tuple<double, double, double>> sites;  // (z, x, y)
+    if (spec.scenario == io::Scenario::Drum) {
+        const double R = spec.drum.radius, half_w = 0.5 * spec.drum.width;
+        const int ny = static_cast<int>(std::floor((half_w - r - margin) / s));
+        const int nx = static_cast<int>(R / s) + 1;
+        for (int iz = -nx; iz <= nx; ++iz)
+            for (int ix = -nx; ix <= nx; ++ix) {
+                const double x = ix * s, z = iz * s;
+                if (std::hypot(x, z) >= R - r - margin) continue;
+                for (int iy = -ny; iy <= ny; ++iy) sites.emplace_back(z, x, iy * s);
+            }
+    } else {
+        const Vec3 lo = spec.box.lo, hi = spec.box.hi;
+        std::array<int, 3> n{};
+        std::array<double, 3> first{};
+        for (int k = 0; k < 3; ++k) {
+            const double pad = spec.box.periodic[k] ? 0.5 * s : r + margin;
+            n[k] = std::max(0, static_cast<int>(std::floor((hi[k] - lo[k] - 2.0 * pad) / s + 1e-9)) + 1);
+            first[k] = lo[k] + pad;
+        }
+        for (int iz = 0; iz < n[2]; ++iz)
+            for (int ix = 0; ix < n[0]; ++ix)
+                for (int iy = 0; iy < n[1]; ++iy)
+                    sites.emplace_back(first[2] + iz * s, first[0] + ix * s, first[1] + iy * s);
+    }
+    std::sort(sites.begin(), sites.end());
+    std::vector<Vec3> out;
+    out.reserve(sites.size());
+    for (const auto& [z, x, y] : sites) out.emplace_back(x, y, z);
+    return out;
+}
+
+/// Refuses a particle whose centre is outside the container or that starts deep in a wall.
+void check_inside(const io::SimulationSpec& spec, const io::ParticleRecord& p)
+{
+    const double tol = k_max_initial_wall_overlap * p.radius;
+    bool outside = false;
+    if (spec.scenario == io::Scenario::Drum) {
+        outside = std::hypot(p.x.x(), p.x.z()) + p.radius > spec.drum.radius + tol ||
+                  std::abs(p.x.y()) + p.radius > 0.5 * spec.drum.width + tol;
+    } else {
+        for (int k = 0; k < 3; ++k) {
+            const double pad = spec.box.periodic[k] ? 0.0 : p.radius - tol;
+            outside = outside || p.x[k] < spec.box.lo[k] + pad || p.x[k] >= spec.box.hi[k] - pad;
+        }
+    }
+    if (outside) {
+        std::ostringstream msg;
+        msg.precision(6);
+        msg << "particle " << p.id << " at (" << p.x.x() << ", " << p.x.y() << ", " << p.x.z() << ") m with radius "
+            << p.radius << " m lies outside the walls";
+        throw io::CaseError(msg.str());
+    }
+}
+
+}  // namespace
+
+Domain make_domain(const io::SimulationSpec& spec)
+{
+    if (spec.scenario == io::Scenario::Box) return {spec.box.lo, spec.box.hi, spec.box.periodic};
+    const double pad = spec.particle.radius;
+    const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + pad, spec.drum.radius + pad);
+    return {-half, half, {{false, false, false}}};
+}
+
+std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec)
+{
+    if (spec.scenario == io::Scenario::Drum) return physics::make_drum_walls(spec.drum.radius, spec.drum.width);
+    return physics::make_box_walls(spec.box.lo, spec.box.hi, spec.box.periodic, spec.box.wall_velocity);
+}
+
+std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec& spec)
+{
+    std::vector<io::ParticleRecord> particles;
+    if (spec.init.source == io::ParticleSource::Csv) {
+        particles = io::read_particle_csv(io::resolve_case_path(spec, spec.init.csv_file));
+    } else {
+        if (2.0 * spec.init.jitter > spec.init.lattice_gap)
+            throw io::CaseError("init.jitter must be at most half of init.lattice_gap, or lattice neighbours overlap");
+        const std::int64_t n = particle_count(spec);
+        const std::vector<Vec3> sites = lattice_sites(spec);
+        if (n > static_cast<std::int64_t>(sites.size()))
+            throw io::CaseError("init.count: " + std::to_string(n) + " particles do not fit the " +
+                                std::to_string(sites.size()) + " lattice sites of the container");
+        particles.resize(static_cast<std::size_t>(n));
+        for (std::int64_t k = 0; k < n; ++k) {
+            io::ParticleRecord& p = particles[k];
+            p.id = static_cast<GlobalId>(k + 1);
+            p.x = sites[k] + spec.init.jitter * keyed_uniform_vec(spec.init.seed, p.id, 0);
+            p.v = spec.init.speed * keyed_uniform_vec(spec.init.seed, p.id, 1);
+            p.omega = Vec3::Zero();
+            p.radius = spec.particle.radius;
+            p.film = 0.0;
+            p.has_film = false;
+        }
+    }
+    for (const auto& p : particles) check_inside(spec, p);
+    return particles;
+}
+
+double max_radius(const std::vector<io::ParticleRecord>& particles)
+{
+    double r = 0.0;
+    for (const auto& p : particles) r = std::max(r, p.radius);
+    return r;
+}
+
+}  // namespace wetdem::drivers

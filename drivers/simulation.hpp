@@ -1,0 +1,119 @@
+#pragma once
+// One wetdem run on a communicator: particles, decomposition, neighbour list, contact history,
+// walls and the time step of DESIGN.md §2:
+//   kick half -> drift -> wrap -> [rebuild if a particle moved > skin/2 anywhere, else halo update]
+//   -> forces (gravity, pairs in partner-id order, walls in wall order) -> kick half
+// The same code runs on 1 and on N ranks; the state after every step is independent of the
+// number of ranks (issue #7).
+#include "core/cell_grid.hpp"
+#include "core/contact_history.hpp"
+#include "core/neighbor_list.hpp"
+#include "core/particle_store.hpp"
+#include "core/phase_timer.hpp"
+#include "drivers/contact_model.hpp"
+#include "io/case_spec.hpp"
+#include "io/csv_particles.hpp"
+#include "parallel/audit.hpp"
+#include "parallel/halo.hpp"
+#include "physics/pair_forces.hpp"
+#include "physics/walls.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace wetdem::drivers {
+
+/// Key of a contact: the two global ids, lower first.
+struct PairKey {
+    GlobalId first, second;
+    bool operator==(const PairKey& o) const noexcept { return first == o.first && second == o.second; }
+};
+struct PairKeyHash {
+    std::size_t operator()(const PairKey& k) const noexcept;
+};
+
+class Simulation {
+public:
+    /// Builds the run from its case: every rank creates all initial particles and keeps those of
+    /// its cells. Collective. \throws io::CaseError on bad input (identically on all ranks).
+    Simulation(const io::SimulationSpec& spec, MPI_Comm comm);
+
+    /// As above, from an explicit particle list (tests, CSV restarts).
+    Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm);
+
+    /// One time step. Collective.
+    void advance();
+
+    /// Re-partitions the domain at the next step, whatever the imbalance (tests, benchmarks).
+    void request_rebalance() noexcept { rebalance_requested_ = true; }
+
+    /// Count, id checksum and finiteness checks. Collective; the message is the same on all ranks.
+    [[nodiscard]] std::optional<std::string> audit();
+
+    [[nodiscard]] std::int64_t step() const noexcept { return step_; }
+    [[nodiscard]] double time() const noexcept { return static_cast<double>(step_) * dt_; }
+    [[nodiscard]] double dt() const noexcept { return dt_; }
+    [[nodiscard]] const ParticleStore& particles() const noexcept { return store_; }
+    [[nodiscard]] ParticleStore& particles() noexcept { return store_; }
+    [[nodiscard]] const CellGrid& grid() const noexcept { return grid_; }
+    [[nodiscard]] const std::vector<int>& cell_owner() const noexcept { return cell_owner_; }
+    [[nodiscard]] MPI_Comm comm() const noexcept { return comm_; }
+    [[nodiscard]] const io::SimulationSpec& spec() const noexcept { return spec_; }
+    [[nodiscard]] const PhaseTimer& timer() const noexcept { return timer_; }
+    [[nodiscard]] PhaseTimer& timer() noexcept { return timer_; }
+    [[nodiscard]] double imbalance() const noexcept { return imbalance_; }
+    [[nodiscard]] std::int64_t rebuilds() const noexcept { return rebuilds_; }
+    [[nodiscard]] std::int64_t rebalances() const noexcept { return rebalances_; }
+    /// Particles this rank has sent to other ranks so far.
+    [[nodiscard]] std::int64_t migrations() const noexcept { return migrations_; }
+    [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
+    /// Drum rotation angle since it started to turn, rad (0 for a box).
+    [[nodiscard]] double wall_angle() const noexcept;
+    /// Angular velocity of the drum at time t (zero while settling), rad/s.
+    [[nodiscard]] Vec3 drum_angular_velocity(double t) const noexcept;
+
+    /// Global sums over owned particles. Collective.
+    [[nodiscard]] double total_kinetic_energy() const;
+    [[nodiscard]] std::int64_t total_contacts() const;
+
+    /// History of the contact between two particles, if this rank lists the pair.
+    [[nodiscard]] std::optional<ContactHistory> contact_history(GlobalId a, GlobalId b) const;
+
+    /// The live contacts whose lower-gid particle this rank owns (each contact on one rank).
+    [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> live_contacts() const;
+
+private:
+    void initialise(const std::vector<io::ParticleRecord>& particles);
+    void rebuild(bool repartition);
+    void compute_forces();
+    [[nodiscard]] double max_displacement_squared() const;
+
+    io::SimulationSpec spec_;
+    MPI_Comm comm_;
+    double dt_;
+    std::int64_t step_ = 0;
+    ContactModel model_;
+    CellGrid grid_;
+    double margin_ = 0.0;  // neighbour-list margin beyond contact: the skin
+    std::vector<int> cell_owner_;
+    ParticleStore store_;
+    parallel::Halo halo_;
+    NeighborList list_;
+    std::vector<ContactHistory> pair_history_;
+    std::vector<physics::PairResult> pair_results_;
+    std::vector<Vec3> x_at_build_;
+    std::vector<physics::Wall> walls_;
+    std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_history_;
+    parallel::ParticleCensus census_;
+    PhaseTimer timer_;
+    double imbalance_ = 1.0;
+    bool rebalance_requested_ = false;
+    std::int64_t rebuilds_ = 0, rebalances_ = 0, migrations_ = 0;
+};
+
+}  // namespace wetdem::drivers

@@ -1,0 +1,72 @@
+#pragma once
+// Particle-particle forces over a half neighbour list, in two passes:
+//  1. evaluate: every listed pair, in canonical orientation (i = lower gid), from bit-identical
+//     inputs, so an owned-ghost pair gives the same bits on both ranks that see it; the result
+//     goes to the pair's slot, the contact history is updated in place.
+//  2. gather: each owned particle adds the results of its incident pairs in the order of the
+//     partners' global ids (+f for the lower-gid end, -f for the other; negation is exact).
+// The sum, and with it the trajectory, is then the same on any number of ranks.
+#include "core/cell_grid.hpp"
+#include "core/contact_history.hpp"
+#include "core/neighbor_list.hpp"
+#include "core/particle_store.hpp"
+#include "physics/contact_law.hpp"
+
+#include <vector>
+
+namespace wetdem::physics {
+
+struct PairResult {
+    Vec3 force_on_first;
+    Vec3 torque_on_first;
+    Vec3 torque_on_second;
+    bool active;  ///< false: the pair exerts nothing this step
+};
+
+/// Forgets the elastic memory of a contact that has opened.
+inline void reset_contact(ContactHistory& h) noexcept
+{
+    h.tangential_spring.setZero();
+    h.rolling_spring.setZero();
+    h.touching = false;
+}
+
+/// Pass 1. \pre history.size() == list.num_pairs(); \post results.size() == list.num_pairs()
+template <class Law>
+void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
+                    const typename Law::Params& params, double dt, std::vector<ContactHistory>& history,
+                    std::vector<PairResult>& results)
+{
+    static_assert(is_contact_law<Law>::value, "not a contact law");
+    const std::size_t n_pairs = list.num_pairs();
+    results.resize(n_pairs);
+    for (std::size_t p = 0; p < n_pairs; ++p) {
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        const Vec3 d = grid.minimum_image(s.x[i] - s.x[j]);
+        const double reach = s.radius[i] + s.radius[j];
+        PairResult& out = results[p];
+        if (d.squaredNorm() >= reach * reach) {
+            reset_contact(history[p]);
+            out.active = false;
+            continue;
+        }
+        const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], s.radius[i],
+                                                       s.radius[j], s.mass[i], s.mass[j], dt);
+        const ContactForce f = Law::evaluate(state, params, history[p]);
+        history[p].touching = true;
+        out.force_on_first = f.force_on_i;
+        out.torque_on_first = f.torque_on_i;
+        out.torque_on_second = f.torque_on_j;
+        out.active = true;
+    }
+}
+
+/// Pass 2: adds pair results to the owned particles' force and torque, partners in gid order.
+void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::vector<PairResult>& results) noexcept;
+
+/// Number of touching pairs counted once over all ranks: a pair is counted by the rank that
+/// owns its lower-gid particle.
+[[nodiscard]] std::size_t count_owned_contacts(const ParticleStore& s, const NeighborList& list,
+                                               const std::vector<PairResult>& results) noexcept;
+
+}  // namespace wetdem::physics

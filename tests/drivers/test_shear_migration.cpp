@@ -1,0 +1,85 @@
+// A dense packing sheared between two walls moving in opposite directions (periodic in x and
+// y): particles cross rank boundaries many times. None may be lost or duplicated, and the
+// contact history must travel with them: the final particles and every live contact's springs
+// are bit-identical to a one-rank run, which never migrates anything.
+#include "drivers/scenario.hpp"
+#include "parallel/comm.hpp"
+#include "tests/support/sim_state.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace wetdem;
+
+namespace {
+
+constexpr double k_wall_speed = 3.0;  // m/s
+
+io::SimulationSpec sheared_box()
+{
+    auto spec = testing::glass_box_spec(0, Vec3(0.06, 0.015, 0.015), {true, true, false});
+    spec.init.count = 560;
+    spec.init.lattice_gap = 0.02e-3;
+    spec.init.jitter = 0.01e-3;
+    spec.init.speed = 0.05;
+    spec.gravity = Vec3::Zero();
+    spec.box.wall_velocity[4] = Vec3(-k_wall_speed, 0.0, 0.0);  // zlo
+    spec.box.wall_velocity[5] = Vec3(k_wall_speed, 0.0, 0.0);   // zhi
+    return spec;
+}
+
+/// Initial particles with a linear shear profile v_x = u (2 z / H - 1) on top of the jitter.
+std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec)
+{
+    auto particles = drivers::make_initial_particles(spec);
+    const double height = spec.box.hi.z() - spec.box.lo.z();
+    for (auto& p : particles) p.v.x() += k_wall_speed * (2.0 * p.x.z() / height - 1.0);
+    return particles;
+}
+
+struct ShearOutcome {
+    testing::RunState state;
+    std::int64_t migrations = 0;
+    bool audits_clean = true;
+};
+
+ShearOutcome run_shear(MPI_Comm comm, long steps)
+{
+    const auto spec = sheared_box();
+    drivers::Simulation sim(spec, sheared_particles(spec), comm);
+    ShearOutcome out;
+    for (long k = 1; k <= steps; ++k) {
+        sim.advance();
+        if (k % 250 == 0) out.audits_clean = out.audits_clean && !sim.audit().has_value();
+    }
+    out.migrations = parallel::allreduce(sim.migrations(), parallel::Op::Sum, comm);
+    out.state = testing::gather_state(sim);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("Sheared particles cross rank boundaries many times and lose nothing, history included",
+          "[drivers][mpi]")
+{
+    constexpr long steps = 12000;
+    const int rank = parallel::rank(MPI_COMM_WORLD), n_ranks = parallel::size(MPI_COMM_WORLD);
+    ShearOutcome reference;
+    if (rank == 0) reference = run_shear(MPI_COMM_SELF, steps);
+    const ShearOutcome shared = run_shear(MPI_COMM_WORLD, steps);
+    CHECK(shared.audits_clean);
+    INFO("migrations: " << shared.migrations);
+    if (n_ranks > 1) CHECK(shared.migrations > 560);  // on average every particle crossed at least once
+
+    std::vector<long> result{-1, -1, 0};
+    if (rank == 0) {
+        result[0] = testing::first_particle_difference(reference.state, shared.state);
+        result[1] = testing::first_contact_difference(reference.state, shared.state);
+        long with_spring = 0;
+        for (const auto& c : shared.state.contacts) with_spring += c.history.tangential_spring.squaredNorm() > 0.0;
+        result[2] = with_spring;
+    }
+    parallel::broadcast(result, 0, MPI_COMM_WORLD);
+    CHECK(result[0] == -1);
+    CHECK(result[1] == -1);
+    CHECK(result[2] > 50);  // live contacts with a loaded tangential spring were compared
+}
