@@ -261,8 +261,11 @@ def cmd_report(args):
     L.append("- Drum of `../shared/peers` (R = 60.5 mm, w = 22 mm, axis y, gravity -z, 25 RPM,")
     L.append("  N = 6494 spheres of r = 1.25 mm, E = 63 MPa, e = 0.9, mu_s = 0.3, mu_r = 0.01,")
     L.append("  dt = %s s)." % meta.get("dt", "2.5e-6"))
-    if "state" in meta:
-        L.append("- Start state: %s" % meta["state"])
+    if meta.get("state"):
+        L.append("- Start state of the last run: %s" % meta["state"])
+    for c in codes:
+        st = sorted({r.get("start_state") or "?" for r in rows if r["code"] == c})
+        L.append("- %s started from: %s" % (c, ", ".join("`%s`" % x for x in st)))
     L.append("- Each window: a separate run of N steps from the start state; throughput =")
     L.append("  particles x steps / loop time. LIGGGHTS and LAMMPS: the `Loop time` of the second")
     L.append("  `run` of the peers' `in.drum_run` (after 1000 untimed warm-up steps). wetdem:")
