@@ -1,0 +1,62 @@
+#pragma once
+// Material properties of particles and walls, and the effective (pair) values the contact laws use.
+//
+//   E* = 1 / ((1 - nu_1^2)/E_1 + (1 - nu_2^2)/E_2)                       effective Young's modulus, Pa
+//   G* = 1 / (2 (2 - nu_1)(1 + nu_1)/E_1 + 2 (2 - nu_2)(1 + nu_2)/E_2)   effective shear modulus, Pa
+//   t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766),  G = E / (2 (1 + nu))   Rayleigh time, s
+//
+// Refs: K. L. Johnson, Contact Mechanics (1985), ch. 4 and 7 (E*, G*; G* as used by
+// Di Renzo & Di Maio, Chem. Eng. Sci. 59 (2004) 525, doi:10.1016/j.ces.2003.09.037);
+// Rayleigh time as in Li, Xu & Thornton, Powder Technol. 160 (2005) 219,
+// doi:10.1016/j.powtec.2005.09.002. Units: SI.
+#include <cmath>
+
+namespace wetdem::physics {
+
+/// One material. Which members a law reads is stated by that law's make_params.
+struct Material {
+    double youngs_modulus = 0.0;       ///< E, Pa (Hertz-Mindlin)
+    double poisson_ratio = 0.0;        ///< nu, - (Hertz-Mindlin)
+    double restitution = 1.0;          ///< requested normal coefficient of restitution e, 0 < e <= 1
+    double friction = 0.0;             ///< sliding friction coefficient mu, -
+    double rolling_friction = 0.0;     ///< rolling friction coefficient mu_r, -
+    double stiffness = 0.0;            ///< linear normal stiffness k_n, N/m (linear law; 0 = unset)
+    double collision_time = 0.0;       ///< linear law collision time t_c, s (0 = unset)
+    double tangential_stiffness_ratio = 0.0;  ///< k_t / k_n, - (linear law)
+};
+
+/// Whether a contact is between two particles or between a particle and a wall; it decides where
+/// the pair's restitution and friction coefficients come from (see the laws' make_params).
+enum class PairKind { particle_particle, particle_wall };
+
+/// E* of two materials, Pa. \pre both E > 0
+[[nodiscard]] inline double effective_youngs_modulus(const Material& a, const Material& b) noexcept
+{
+    return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                  (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+}
+
+/// G* of two materials, Pa. \pre both E > 0
+[[nodiscard]] inline double effective_shear_modulus(const Material& a, const Material& b) noexcept
+{
+    return 1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus +
+                  2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
+}
+
+/// Rayleigh time of a sphere of radius r (m), density rho (kg/m^3), Young's modulus E (Pa) and
+/// Poisson ratio nu, s. The usual upper bound for a stable time step is a fraction (0.1-0.3) of it.
+[[nodiscard]] inline double rayleigh_time(double r, double rho, double youngs_modulus, double poisson_ratio) noexcept
+{
+    const double pi = 3.14159265358979323846;
+    const double shear_modulus = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
+    return pi * r * std::sqrt(rho / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
+}
+
+/// Pair value of a coefficient where 0 means "unset": the mean when both are set, else the one set.
+[[nodiscard]] inline double combine_optional(double a, double b) noexcept
+{
+    if (a > 0.0 && b > 0.0) return 0.5 * (a + b);
+    return a > 0.0 ? a : b;
+}
+
+}  // namespace wetdem::physics

@@ -1,0 +1,81 @@
+#pragma once
+// Rolling resistance: elastic-plastic spring with a limit (EPSD2-like), and the spring kinematics
+// shared with the sliding (tangential) springs of the contact laws.
+//
+//   omega_r = omega_rel - (omega_rel . n) n                  relative rolling velocity, rad/s
+//   xi_r   <- rotate_into_plane(xi_r, n) + omega_r dt         rolling spring (angle), rad
+//   M_r     = -k_r xi_r,  k_r = 2.25 k_n mu_r^2 R*^2          torque on i, N m; k_r in N m/rad
+//   |M_r|  <= mu_r R* F_n; on the limit M_r is capped and xi_r = -M_r / k_r
+//
+// k_n is the current normal stiffness of the law (N/m; Hertz: S_n = 2 E* sqrt(R* delta)),
+// R* the effective radius (m), F_n the repulsive normal force (N, no capillary part), mu_r (-)
+// the rolling friction coefficient. The torque on j is -M_r. History: xi_r in
+// ContactHistory::rolling_spring (kept in the contact plane).
+//
+// Why a spring with a limit and not the constant torque -mu_r R* F_n omega_r/|omega_r|
+// (LIGGGHTS cdt): a constant torque has no equilibrium at omega_r = 0; it flips sign every step
+// about omega_r = 0, so a sphere on a slope chatters and creeps. The spring holds a sphere at rest
+// on a slope with tan(alpha) < mu_r exactly (the spring takes the torque r m g sin(alpha) at a
+// finite angle), and while rolling it sits on its limit, which is the constant torque
+// mu_r R* F_n; a sphere rolling on a flat then decelerates at (5/7) mu_r g. The stiffness
+// k_r = 2.25 k_n mu_r^2 R*^2 is the one Ai et al. 2011 recommend; the limit is reached after a
+// rolling angle F_n / (2.25 k_n mu_r R*). No rolling damping (as EPSD2), so a held sphere may
+// keep a small undamped rocking about its rest position.
+// Ref: J. Ai, J.-F. Chen, J. M. Rotter, J. Y. Ooi, Powder Technol. 206 (2011) 269-282,
+// doi:10.1016/j.powtec.2010.09.030 (model type C); also LIGGGHTS rolling_friction epsd2.
+#include "core/vec3.hpp"
+
+#include <cmath>
+
+namespace wetdem::physics {
+
+/// A spring vector carried over from the last step, turned into the plane normal to the current
+/// unit normal n: projected onto that plane and rescaled to its old length (zero if it was
+/// parallel to n). The caller's spring length is kept, so a rotating contact does not relax it.
+[[nodiscard]] inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& n) noexcept
+{
+    const Vec3 projected = tangential_part(spring, n);
+    const double p2 = projected.squaredNorm();
+    if (!(p2 > 0.0)) return Vec3::Zero();
+    return std::sqrt(spring.squaredNorm() / p2) * projected;
+}
+
+/// Elastic-plastic spring in the contact plane with viscous damping and a limit:
+///   spring <- rotate_into_plane(spring, n) + rate dt;   F = -stiffness spring - damping rate;
+///   if |F| > limit: F <- limit F/|F| and spring <- -F / stiffness (the spring alone then carries
+///   the capped force, so the contact slides at the limit and sticks again without a jump).
+/// Used for sliding (rate = tangential velocity, F a force, limit mu F_n) and rolling (rate =
+/// rolling angular velocity, F a torque, no damping). \pre rate is in the plane normal to n,
+/// stiffness > 0, limit >= 0
+[[nodiscard]] inline Vec3 limited_spring(const Vec3& n, const Vec3& rate, double stiffness, double damping,
+                                         double limit, double dt, Vec3& spring) noexcept
+{
+    spring = rotate_into_plane(spring, n) + dt * rate;
+    Vec3 f = -stiffness * spring - damping * rate;
+    const double f2 = f.squaredNorm();
+    if (f2 > limit * limit) {
+        f *= limit / std::sqrt(f2);
+        spring = (-1.0 / stiffness) * f;
+    }
+    return f;
+}
+
+struct RollingResistance {
+    /// Rolling torque on i (see the header for the law); updates the rolling spring.
+    /// normal: unit, from j to i; omega_rel = omega_i - omega_j (rad/s); r_eff = R* (m);
+    /// normal_stiffness = k_n (N/m); normal_force = F_n >= 0 (N); mu_r >= 0; dt (s).
+    [[nodiscard]] static Vec3 torque(const Vec3& normal, const Vec3& omega_rel, double r_eff,
+                                     double normal_stiffness, double normal_force, double mu_r, double dt,
+                                     Vec3& spring) noexcept
+    {
+        if (!(mu_r > 0.0)) {
+            spring.setZero();
+            return Vec3::Zero();
+        }
+        const double k_r = 2.25 * normal_stiffness * mu_r * mu_r * r_eff * r_eff;
+        const Vec3 omega_r = tangential_part(omega_rel, normal);
+        return limited_spring(normal, omega_r, k_r, 0.0, mu_r * r_eff * normal_force, dt, spring);
+    }
+};
+
+}  // namespace wetdem::physics

@@ -1,0 +1,58 @@
+#pragma once
+// Particle-wall contact forces for any contact law. For every owned particle i and every wall w,
+// in the walls' fixed order (so the force sum has the same order on any number of ranks):
+//   contact (physics/walls.hpp) -> PairState with j = the wall:
+//     normal from the wall to i, b_i = r_i - overlap (centre to the contact point q on the wall),
+//     b_j = 0, m* = m_i, R* from the wall geometry,
+//     v_contact = v_i + omega_i x (-b_i n) - u_wall(q),  omega_rel = omega_i - omega_wall
+//   -> Law::evaluate with s.wall_history[i][w] -> added to s.force[i] and s.torque[i].
+// Without contact the mechanical history of (i, w) is reset (springs zeroed, touching = false;
+// any liquid-bridge members are left to the liquid model). The wall's reaction is not recorded.
+// No allocation. Units: SI.
+#include "core/contact_history.hpp"
+#include "core/particle_store.hpp"
+#include "physics/contact_law.hpp"
+#include "physics/walls.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+namespace wetdem::physics {
+
+/// \pre walls.size() <= k_max_walls (throws std::length_error otherwise); force and torque hold
+/// the sums so far (e.g. gravity and pair forces). \post wall contributions added on owned particles.
+template <class Law>
+void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const typename Law::Params& p, double dt)
+{
+    static_assert(is_contact_law<Law>::value, "add_wall_forces needs a contact law");
+    if (walls.size() > static_cast<std::size_t>(k_max_walls))
+        throw std::length_error("add_wall_forces: more walls than k_max_walls");
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+        for (std::size_t w = 0; w < walls.size(); ++w) {
+            WallHistory& history = s.wall_history[i][w];
+            const WallContact c = wall_contact(walls[w], s.x[i], s.radius[i]);
+            if (!c.touching) {  // forget the elastic memory; liquid state belongs to the liquid model
+                history.tangential_spring.setZero();
+                history.rolling_spring.setZero();
+                history.touching = false;
+                continue;
+            }
+            PairState state;
+            state.normal = c.normal;
+            state.overlap = c.overlap;
+            state.branch_i = s.radius[i] - c.overlap;
+            state.branch_j = 0.0;
+            state.v_contact = s.v[i] - state.branch_i * s.omega[i].cross(c.normal) - c.surface_velocity;
+            state.omega_rel = s.omega[i] - walls[w].omega_wall;
+            state.r_eff = c.r_eff;
+            state.m_eff = s.mass[i];
+            state.dt = dt;
+            const ContactForce f = Law::evaluate(state, p, history);
+            history.touching = true;
+            s.force[i] += f.force_on_i;
+            s.torque[i] += f.torque_on_i;
+        }
+    }
+}
+
+}  // namespace wetdem::physics
