@@ -36,6 +36,14 @@ std::string format_number(double x)
     return std::string(buf, res.ptr);
 }
 
+/// Four significant digits, for derived quantities quoted in messages.
+std::string format_short(double x)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", x);
+    return buf;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Where a value came from, and failing with a one-line message
 // ---------------------------------------------------------------------------------------------
@@ -71,7 +79,7 @@ std::string type_phrase(const TomlValue& v)
     case toml::value_t::integer: return "an integer";
     case toml::value_t::floating: return "a float";
     case toml::value_t::string: return "the string \"" + v.as_string().str + "\"";
-    case toml::value_t::array: return "an array";
+    case toml::value_t::array: return "an array of " + std::to_string(v.as_array().size());
     case toml::value_t::table: return "a table";
     case toml::value_t::empty: return "nothing";
     default: return "a date/time";
@@ -105,6 +113,8 @@ constexpr Bound k_open_unit{0.0, true, 1.0, true};        // (0, 1)
 constexpr Bound k_half_open_unit{0.0, true, 1.0, false};  // (0, 1]
 constexpr Bound k_poisson{-1.0, true, 0.5, true};         // (-1, 0.5)
 constexpr Bound k_at_least_one{1.0, false, k_inf, true};
+constexpr Bound k_closed_unit{0.0, false, 1.0, false};    // [0, 1]
+constexpr Bound k_contact_angle{0.0, false, 90.0, true};  // [0, 90) degrees
 
 /// Typed access to the values of one case; every failure names the key and its origin.
 class CaseReader {
@@ -237,6 +247,13 @@ KeyEntry integer_key(const std::string& key, std::int64_t lo, Ref ref)
 }
 
 template <class Ref>
+KeyEntry bool_key(const std::string& key, Ref ref)
+{
+    return {key, Kind::Boolean, Stage::Main,
+            [key, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.boolean(v, key); }};
+}
+
+template <class Ref>
 KeyEntry string_key(const std::string& key, Ref ref)
 {
     return {key, Kind::String, Stage::Main,
@@ -320,6 +337,20 @@ std::vector<KeyEntry> build_key_table()
         vec3_key("box.lo", member(&S::box, &BoxSpec::lo)),
         vec3_key("box.hi", member(&S::box, &BoxSpec::hi)),
         bool3_key("box.periodic", member(&S::box, &BoxSpec::periodic)),
+
+        bool_key("liquid.enabled", member(&S::liquid, &LiquidSpec::enabled)),
+        number_key("liquid.surface_tension", k_non_negative, member(&S::liquid, &LiquidSpec::surface_tension)),
+        number_key("liquid.contact_angle", k_contact_angle, member(&S::liquid, &LiquidSpec::contact_angle_deg)),
+        number_key("liquid.beta", k_positive, member(&S::liquid, &LiquidSpec::beta)),
+        number_key("liquid.v_max", k_non_negative, member(&S::liquid, &LiquidSpec::v_max)),
+        number_key("liquid.v_min", k_non_negative, member(&S::liquid, &LiquidSpec::v_min)),
+        number_key("liquid.distribution_coefficient", k_closed_unit,
+                   member(&S::liquid, &LiquidSpec::distribution_coefficient)),
+        number_key("liquid.initial_film_fraction", k_closed_unit,
+                   member(&S::liquid, &LiquidSpec::initial_film_fraction)),
+        bool_key("liquid.wall_bridges", member(&S::liquid, &LiquidSpec::wall_bridges)),
+        number_key("liquid.wall_beta", k_positive, member(&S::liquid, &LiquidSpec::wall_beta)),
+        number_key("liquid.wall_v_max", k_non_negative, member(&S::liquid, &LiquidSpec::wall_v_max)),
 
         number_key("time.dt", k_positive, member(&S::time, &TimeSpec::dt)),
         number_key("time.end_time", k_non_negative, member(&S::time, &TimeSpec::end_time)),
@@ -628,21 +659,21 @@ void check_time_step(const SimulationSpec& s, const TomlValue& root, const CaseR
     if (s.contact_model == ContactModel::HertzMindlin) {
         const double t_r = rayleigh_time(s.particle);
         if (s.time.dt > k_max_dt_fraction * t_r)
-            reader.fail(at, dt + " is larger than " + fraction + " x the Rayleigh time " + format_number(t_r) +
-                                " s (= " + format_number(k_max_dt_fraction * t_r) + " s) of particles of radius " +
+            reader.fail(at, dt + " is larger than " + fraction + " x the Rayleigh time " + format_short(t_r) +
+                                " s (= " + format_short(k_max_dt_fraction * t_r) + " s) of particles of radius " +
                                 format_number(s.particle.radius) + " m");
         return;
     }
     const double t_c = linear_collision_time(s.particle);
     if (s.time.dt > k_max_dt_fraction * t_c)
-        reader.fail(at, dt + " is larger than " + fraction + " x the collision time " + format_number(t_c) +
-                            " s (= " + format_number(k_max_dt_fraction * t_c) + " s) of the linear law");
+        reader.fail(at, dt + " is larger than " + fraction + " x the collision time " + format_short(t_c) +
+                            " s (= " + format_short(k_max_dt_fraction * t_c) + " s) of the linear law");
     // particle-wall contacts: the wall has infinite mass, so m* = m
     const double t_w = s.wall.collision_time > 0.0 ? s.wall.collision_time
                                                    : k_pi * std::sqrt(particle_mass(s.particle) / s.wall.stiffness);
     if (s.time.dt > k_max_dt_fraction * t_w)
         reader.fail(at, dt + " is larger than " + fraction + " x the particle-wall collision time " +
-                            format_number(t_w) + " s (= " + format_number(k_max_dt_fraction * t_w) + " s) from [wall]");
+                            format_short(t_w) + " s (= " + format_short(k_max_dt_fraction * t_w) + " s) from [wall]");
 }
 
 void check_box(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)

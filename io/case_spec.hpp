@@ -63,6 +63,22 @@ struct BoxSpec {              // [box]
                                        Vec3::Zero(), Vec3::Zero()}};
 };
 
+/// Liquid films, capillary bridges and liquid migration ([liquid]); off when enabled = false.
+struct LiquidSpec {
+    bool enabled = false;                 ///< (`liquid.enabled`)
+    double surface_tension = 0.01859;     ///< sigma, N/m (`liquid.surface_tension`)
+    double contact_angle_deg = 20.0;      ///< theta, degrees, in [0, 90) (`liquid.contact_angle`)
+    double beta = 0.6;                    ///< V_max = beta R^3, R the pair's effective radius (`liquid.beta`)
+    double v_max = 0.0;                   ///< absolute V_max, m^3; > 0 replaces beta (`liquid.v_max`)
+    double v_min = 0.0;                   ///< no bridge when film_i + film_j <= v_min, m^3 (`liquid.v_min`)
+    double distribution_coefficient = 0.5;///< C_D in [0, 1] (`liquid.distribution_coefficient`)
+    double initial_film_fraction = 0.05;  ///< initial film as a fraction of particle volume (`liquid.initial_film_fraction`);
+                                          ///< a CSV `film` column replaces it
+    bool wall_bridges = false;            ///< bridges between particles and walls (`liquid.wall_bridges`)
+    double wall_beta = 0.6;               ///< wall bridges: V_max = wall_beta r^3 (`liquid.wall_beta`)
+    double wall_v_max = 0.0;              ///< absolute wall V_max, m^3; > 0 replaces wall_beta (`liquid.wall_v_max`)
+};
+
 struct TimeSpec {             // [time]
     double dt = 2.5e-6;                ///< s, at most k_max_dt_fraction of the Rayleigh time (`time.dt`)
     double end_time = 1.5;             ///< s (`time.end_time`, or --end-time)
@@ -93,6 +109,7 @@ struct SimulationSpec {
     ParticleSpec particle;
     MaterialSpec wall;                        ///< [wall]; keys not given default to the particle's
     InitSpec init;
+    LiquidSpec liquid;
     DrumSpec drum;
     BoxSpec box;
     TimeSpec time;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -20,8 +21,8 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
         ->allow_extra_args(false)
         ->check(CLI::Validator(
             [](std::string& s) { return s.find('=') == std::string::npos ? "expected KEY=VALUE, got '" + s + "'" : std::string(); },
-            "KEY=VALUE"));
-    app.add_option("--out", cl.out_dir, "output directory (created if missing)")->capture_default_str();
+            "", "key_value"));
+    app.add_option("--out", cl.out_dir, "output directory (created if missing)")->type_name("DIR")->capture_default_str();
     auto* end_opt = app.add_option("--end-time", end_time, "simulated end time, s (replaces time.end_time)")
                         ->type_name("SECONDS")
                         ->check(CLI::NonNegativeNumber);
@@ -32,6 +33,8 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
 
     try {
         app.parse(argc, argv);
+        if (end_opt->count() > 0 && !(std::isfinite(end_time) && end_time >= 0.0))  // NaN passes CLI11's check
+            throw CLI::ValidationError("--end-time", "must be a finite number >= 0");
     } catch (const CLI::ParseError& e) {
         if (rank == 0) {
             exit_code = app.exit(e, std::cout, std::cerr);

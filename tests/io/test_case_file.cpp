@@ -93,6 +93,19 @@ hi = [0.02, 0.03, 0.04]
 periodic = [true, false, false]
 wall_velocity.zhi = [0.5, 0, 0]
 
+[liquid]
+enabled = true
+surface_tension = 0.072
+contact_angle = 10
+beta = 0.5
+v_max = 1e-12
+v_min = 1e-16
+distribution_coefficient = 0.25
+initial_film_fraction = 0.01
+wall_bridges = true
+wall_beta = 0.4
+wall_v_max = 2e-12
+
 [time]
 dt = 1e-6
 end_time = 0.25
@@ -145,6 +158,17 @@ TEST_CASE("A full case file fills every member of the spec", "[io]")
     CHECK(s.box.periodic == std::array<bool, 3>{{true, false, false}});
     CHECK(s.box.wall_velocity[5] == Vec3(0.5, 0, 0));
     CHECK(s.box.wall_velocity[4] == Vec3::Zero());
+    CHECK(s.liquid.enabled);
+    CHECK(s.liquid.surface_tension == 0.072);
+    CHECK(s.liquid.contact_angle_deg == 10.0);
+    CHECK(s.liquid.beta == 0.5);
+    CHECK(s.liquid.v_max == 1e-12);
+    CHECK(s.liquid.v_min == 1e-16);
+    CHECK(s.liquid.distribution_coefficient == 0.25);
+    CHECK(s.liquid.initial_film_fraction == 0.01);
+    CHECK(s.liquid.wall_bridges);
+    CHECK(s.liquid.wall_beta == 0.4);
+    CHECK(s.liquid.wall_v_max == 2e-12);
     CHECK(s.time.dt == 1e-6);
     CHECK(s.time.end_time == 0.25);
     CHECK(s.time.output_interval == 0.005);
@@ -180,6 +204,8 @@ TEST_CASE("An empty case file gives the documented defaults", "[io]")
     CHECK(s.time.end_time == 1.5);
     CHECK(s.neighbor.skin == 0.5e-3);
     CHECK(s.parallel.force_rebalance_step == -1);
+    CHECK_FALSE(s.liquid.enabled);
+    CHECK(s.liquid.contact_angle_deg == 20.0);
     CHECK(s.wall.friction == s.particle.material.friction);
     CHECK(s.wall.poisson_ratio == s.particle.material.poisson_ratio);
 }
@@ -253,6 +279,11 @@ TEST_CASE("Every refusal is one line that names the key", "[io]")
         {"[init]\nsource = \"csv\"\ncsv_file = \"nowhere.csv\"\n", "'init.csv_file': cannot open"},
         {"[contact]\nmodel = \"linear\"\n", "needs 'particle.stiffness' > 0 or 'particle.collision_time' > 0"},
         {"[contact]\nmodel = \"linear\"\n[particle]\nstiffness = 1e4\ncollision_time = 1e-4\n", "takes one of 'particle.stiffness' and 'particle.collision_time', not both"},
+        {"[liquid]\nenabled = 1\n", "'liquid.enabled' must be true or false"},
+        {"[liquid]\ncontact_angle = 90\n", "'liquid.contact_angle' must be in [0, 90)"},
+        {"[liquid]\ndistribution_coefficient = 1.5\n", "'liquid.distribution_coefficient' must be in [0, 1]"},
+        {"[liquid]\nbeta = 0\n", "'liquid.beta' must be > 0"},
+        {"[liquid]\nsurface_tension = -0.07\n", "'liquid.surface_tension' must be >= 0"},
         {"[parallel]\naudit_interval = 0\n", "'parallel.audit_interval' must be >= 1"},
         {"[time]\noutput_interval = 0\n", "'time.output_interval' must be > 0"},
     };
@@ -304,6 +335,9 @@ TEST_CASE("--set overrides values of the file and is validated like them", "[io]
     CHECK(bare.contact_model == ContactModel::LinearSpringDashpot);
     CHECK(bare.scenario == Scenario::Box);
     CHECK(bare.particle.material.collision_time == 1e-4);
+
+    CHECK(load_case(path, {"liquid.enabled=true"}).liquid.enabled);
+    CHECK_FALSE(load_case(path, {"liquid.enabled=false"}).liquid.enabled);
 
     // the last of two overrides of one key wins
     CHECK(load_case(path, {"drum.rpm=1", "drum.rpm=2"}).drum.rpm == 2.0);
@@ -370,8 +404,8 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 51);
-    for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file"})
+    CHECK(keys.size() == 62);
+    for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }
 

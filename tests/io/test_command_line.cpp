@@ -76,6 +76,10 @@ TEST_CASE("Help and command-line errors stop the run with an exit code", "[io]")
     CHECK(code != 0);
 
     code = 0;
+    CHECK_FALSE(parse({"case.toml", "--end-time", "nan"}, code).has_value());
+    CHECK(code != 0);
+
+    code = 0;
     CHECK_FALSE(parse({"case.toml", "--end-time", "soon"}, code).has_value());
     CHECK(code != 0);
 
