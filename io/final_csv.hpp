@@ -15,6 +15,7 @@ inline constexpr const char* k_final_csv_header = "id,x,y,z,vx,vy,vz,wx,wy,wz,ra
 /// with 17 significant digits (so that reading the file back gives the same doubles, bit for bit).
 /// The file is written as `path`.tmp and renamed, so a partly written file never has the final name.
 /// \pre collective over comm; ghosts, if any, are ignored.
+/// \post on return (on every rank) the complete file exists under `path`.
 /// \throws OutputError on every rank when rank 0 cannot write the file.
 void write_final_csv(const ParticleStore& store, MPI_Comm comm, const std::string& path);
 

@@ -47,6 +47,7 @@ std::string format_summary_json(const std::vector<SummaryEntry>& entries);
 
 /// Rank 0 writes format_summary_json(entries) to `path` (via `path`.tmp and a rename).
 /// \pre collective over comm; only rank 0's entries are used.
+/// \post on return (on every rank) the complete file exists under `path`.
 /// \throws OutputError on every rank when rank 0 cannot write the file (or its entries repeat a key).
 void write_summary_json(MPI_Comm comm, const std::string& path, const std::vector<SummaryEntry>& entries);
 
