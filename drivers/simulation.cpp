@@ -11,7 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 namespace wetdem::drivers {
 
@@ -29,14 +31,22 @@ Simulation::Simulation(const io::SimulationSpec& spec, MPI_Comm comm) : Simulati
 Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm)
     : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), walls_(make_walls(spec))
 {
+    if (spec.liquid.enabled)
+        liquid_ = physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
+                                                     spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
+                                                     spec.liquid.distribution_coefficient);
     initialise(particles);
 }
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
 {
     const Domain domain = make_domain(spec_);
-    margin_ = spec_.neighbor.skin;
     const double r_max = std::max(max_radius(particles), spec_.particle.radius);
+    // A bridge reaches at most the rupture distance of the largest bridge: with it in the list
+    // margin, a bridged pair never leaves the list before it ruptures.
+    margin_ = spec_.neighbor.skin;
+    if (liquid_)
+        margin_ += physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)));
     grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_, domain.periodic);
 
     // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
@@ -50,11 +60,14 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     for (const auto& p : particles) {
         const Vec3 x = grid_.wrap(p.x);
         if (cell_owner_[grid_.cell_of(x)] != me) continue;
-        const double m = density * 4.0 / 3.0 * k_pi * p.radius * p.radius * p.radius;
-        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, 0.4 * m * p.radius * p.radius, p.film);
+        const double volume = 4.0 / 3.0 * k_pi * p.radius * p.radius * p.radius;
+        const double m = density * volume;
+        const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : spec_.liquid.initial_film_fraction * volume);
+        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, 0.4 * m * p.radius * p.radius, film);
     }
     census_ = parallel::take_census(store_, comm_);
     rebuild(false);
+    liquid_initial_ = total_liquid().total();
     compute_forces();
 }
 
@@ -89,6 +102,8 @@ void Simulation::advance()
         timer_.mark(Phase::Halo);
     }
     compute_forces();
+    if (liquid_) liquid_events();
+    timer_.restart();
     kick_half(store_, dt_);
     timer_.mark(Phase::Integrate);
 }
@@ -101,7 +116,8 @@ void Simulation::compute_forces()
     std::visit(
         [this](const auto& model) {
             using Law = typename std::decay_t<decltype(model)>::Law;
-            physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, dt_, pair_history_, pair_results_);
+            physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &*liquid_ : nullptr, dt_,
+                                         pair_history_, pair_results_, events_);
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Pairs);
             physics::add_wall_forces<Law>(store_, walls_, model.wall, dt_);
@@ -118,7 +134,7 @@ void Simulation::rebuild(bool repartition)
     std::vector<PairKey> keys(list_.num_pairs());
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
         keys[p] = {store_.gid[list_.first[p]], store_.gid[list_.second[p]]};
-        if (pair_history_[p].touching) saved_history_[keys[p]] = pair_history_[p];
+        if (pair_history_[p].alive()) saved_history_[keys[p]] = pair_history_[p];
     }
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
@@ -135,7 +151,7 @@ void Simulation::rebuild(bool repartition)
     using Entry = std::pair<PairKey, ContactHistory>;
     auto pack = [this, &keys](std::size_t i, std::vector<std::byte>& buf) {
         for (const Incidence* e = list_.incident_begin(i); e != list_.incident_end(i); ++e) {
-            if (!pair_history_[e->pair].touching) continue;
+            if (!pair_history_[e->pair].alive()) continue;
             const Entry entry{keys[e->pair], pair_history_[e->pair]};
             const std::size_t at = buf.size();
             buf.resize(at + sizeof(Entry));
@@ -170,6 +186,20 @@ void Simulation::rebuild(bool repartition)
         const auto it = saved_history_.find({store_.gid[list_.first[p]], store_.gid[list_.second[p]]});
         if (it != saved_history_.end()) pair_history_[p] = it->second;
     }
+    owned_index_.clear();
+    for (std::size_t i = 0; i < store_.num_owned(); ++i) owned_index_[store_.gid[i]] = static_cast<std::uint32_t>(i);
+    // Every bridge of an owned particle must be listed again (the list margin covers the
+    // rupture distance), or its liquid would be lost: check it.
+    std::size_t saved_bridges = 0;
+    for (const auto& [key, h] : saved_history_)
+        saved_bridges += h.wet && (owned_index_.count(key.first) || owned_index_.count(key.second));
+    if (liquid_) {
+        std::size_t listed = 0;
+        for (std::size_t p = 0; p < list_.num_pairs(); ++p) listed += pair_history_[p].wet;
+        if (listed != saved_bridges)
+            throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(saved_bridges - listed) +
+                                   " liquid bridges left the neighbour list before rupturing");
+    }
     x_at_build_.assign(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()));
 }
 
@@ -177,8 +207,23 @@ std::optional<std::string> Simulation::audit()
 {
     timer_.restart();
     auto result = parallel::audit_particles(store_, census_, step_, comm_);
+    if (!result && liquid_) {
+        const double drift = liquid_drift();
+        if (!(std::abs(drift) <= k_max_liquid_drift)) {
+            char text[160];
+            std::snprintf(text, sizeof text, "audit at step %lld: total liquid drifted by %.3e (relative), more than %.0e",
+                          static_cast<long long>(step_), drift, k_max_liquid_drift);
+            result = text;
+        }
+    }
     timer_.mark(Phase::Audit);
     return result;
+}
+
+double Simulation::liquid_drift() const
+{
+    if (!liquid_ || liquid_initial_ == 0.0) return 0.0;
+    return (total_liquid().total() - liquid_initial_) / liquid_initial_;
 }
 
 Vec3 Simulation::drum_angular_velocity(double t) const noexcept
@@ -200,8 +245,73 @@ double Simulation::total_kinetic_energy() const
 
 std::int64_t Simulation::total_contacts() const
 {
-    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(store_, list_, pair_results_));
+    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(store_, list_, pair_history_));
     return parallel::allreduce(local, parallel::Op::Sum, comm_);
+}
+
+physics::LiquidTally Simulation::total_liquid() const
+{
+    physics::LiquidTally t = physics::tally_liquid(store_, list_, pair_history_);
+    std::vector<double> sums{t.film, t.bridges};
+    parallel::allreduce(sums, parallel::Op::Sum, comm_);
+    t.film = sums[0];
+    t.bridges = sums[1];
+    t.bridge_count = parallel::allreduce(t.bridge_count, parallel::Op::Sum, comm_);
+    return t;
+}
+
+std::vector<double> Simulation::liquid_per_particle() const
+{
+    return physics::liquid_per_particle(store_, list_, pair_history_);
+}
+
+void Simulation::liquid_events()
+{
+    timer_.restart();
+    film_start_ = store_.film;
+    physics::apply_local_liquid_events(store_, list_, events_, *liquid_, pair_history_, film_start_, updates_);
+    reconcile_bridges();
+    physics::resolve_bridges(store_, list_, events_, *liquid_, film_start_, pair_history_, updates_);
+    timer_.mark(Phase::Liquid);
+}
+
+void Simulation::reconcile_bridges()
+{
+    // Offer of one end of a cross-rank bridge, sent to the owner of the other end.
+    struct Offer {
+        GlobalId to, from;
+        double share, added;
+    };
+    std::vector<std::vector<std::byte>> out(halo_.ghost_source_ranks().size());
+    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+        const std::uint32_t a = list_.first[p], b = list_.second[p];
+        if (store_.is_ghost(a) == store_.is_ghost(b)) continue;  // both owned: nothing to send
+        const int mine = store_.is_ghost(a) ? 1 : 0;
+        const physics::BridgeOffer& offer = updates_[p].end[mine];
+        if (!offer.changed) continue;
+        const std::uint32_t ghost = mine == 0 ? b : a;
+        const Offer record{store_.gid[ghost], store_.gid[mine == 0 ? a : b], offer.share, offer.added};
+        auto& buf = out[halo_.ghost_source_index(ghost)];
+        const std::size_t at = buf.size();
+        buf.resize(at + sizeof(Offer));
+        std::memcpy(buf.data() + at, &record, sizeof(Offer));
+    }
+    const std::vector<std::byte> in = halo_.send_to_ghost_owners(out);
+    for (std::size_t at = 0; at + sizeof(Offer) <= in.size(); at += sizeof(Offer)) {
+        Offer record;
+        std::memcpy(&record, in.data() + at, sizeof(Offer));
+        const std::uint32_t i = owned_index_.at(record.to);
+        const Incidence* begin = list_.incident_begin(i);
+        const Incidence* end = list_.incident_end(i);
+        const Incidence* e = std::lower_bound(begin, end, record.from, [&](const Incidence& x, GlobalId gid) {
+            return store_.gid[x.is_first ? list_.second[x.pair] : list_.first[x.pair]] < gid;
+        });
+        if (e == end || store_.gid[e->is_first ? list_.second[e->pair] : list_.first[e->pair]] != record.from)
+            throw std::logic_error("bridge reconciliation: particle " + std::to_string(record.to) + " has no pair with " +
+                                   std::to_string(record.from));
+        physics::BridgeOffer& theirs = updates_[e->pair].end[e->is_first ? 1 : 0];
+        theirs = {record.share, record.added, true};
+    }
 }
 
 std::optional<ContactHistory> Simulation::contact_history(GlobalId a, GlobalId b) const

@@ -15,6 +15,7 @@
 #include "io/csv_particles.hpp"
 #include "parallel/audit.hpp"
 #include "parallel/halo.hpp"
+#include "physics/liquid_migration.hpp"
 #include "physics/pair_forces.hpp"
 #include "physics/walls.hpp"
 
@@ -80,6 +81,18 @@ public:
     /// Global sums over owned particles. Collective.
     [[nodiscard]] double total_kinetic_energy() const;
     [[nodiscard]] std::int64_t total_contacts() const;
+    /// Films, bridge liquid and bridge count summed over ranks (each bridge once). Collective.
+    [[nodiscard]] physics::LiquidTally total_liquid() const;
+    /// Total liquid at the start of the run, m^3.
+    [[nodiscard]] double initial_liquid() const noexcept { return liquid_initial_; }
+    /// (total liquid now - at start) / at start; 0 for a dry run. Collective.
+    [[nodiscard]] double liquid_drift() const;
+    /// Audits stop the run when |liquid_drift()| exceeds this.
+    static constexpr double k_max_liquid_drift = 1e-12;
+    [[nodiscard]] bool wet() const noexcept { return liquid_.has_value(); }
+    [[nodiscard]] const std::optional<physics::LiquidBridgeParams>& liquid_params() const noexcept { return liquid_; }
+    /// Film plus own bridge shares of each owned particle (same order as the store), m^3.
+    [[nodiscard]] std::vector<double> liquid_per_particle() const;
 
     /// History of the contact between two particles, if this rank lists the pair.
     [[nodiscard]] std::optional<ContactHistory> contact_history(GlobalId a, GlobalId b) const;
@@ -91,6 +104,8 @@ private:
     void initialise(const std::vector<io::ParticleRecord>& particles);
     void rebuild(bool repartition);
     void compute_forces();
+    void liquid_events();
+    void reconcile_bridges();
     [[nodiscard]] double max_displacement_squared() const;
 
     io::SimulationSpec spec_;
@@ -106,6 +121,12 @@ private:
     NeighborList list_;
     std::vector<ContactHistory> pair_history_;
     std::vector<physics::PairResult> pair_results_;
+    std::optional<physics::LiquidBridgeParams> liquid_;
+    std::vector<physics::BridgeEvent> events_;
+    std::vector<physics::BridgeUpdate> updates_;
+    std::vector<double> film_start_;
+    std::unordered_map<GlobalId, std::uint32_t> owned_index_;
+    double liquid_initial_ = 0.0;
     std::vector<Vec3> x_at_build_;
     std::vector<physics::Wall> walls_;
     std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_history_;

@@ -90,6 +90,37 @@ void Halo::update(ParticleStore& store) const
     }
 }
 
+std::size_t Halo::ghost_source_index(std::size_t slot) const noexcept
+{
+    std::size_t k = 0;
+    while (k + 1 < recv_first_.size() && slot >= recv_first_[k + 1]) ++k;
+    return k;
+}
+
+std::vector<std::byte> Halo::send_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const
+{
+    constexpr int tag = 7003;
+    requests_.clear();
+    for (std::size_t k = 0; k < recv_ranks_.size(); ++k) {
+        requests_.emplace_back();
+        check_mpi(MPI_Isend(to_owner[k].data(), static_cast<int>(to_owner[k].size()), MPI_BYTE, recv_ranks_[k], tag,
+                            comm_, &requests_.back()),
+                  "MPI_Isend");
+    }
+    std::vector<std::byte> received;
+    for (const int source : send_ranks_) {  // they hold our particles as ghosts
+        MPI_Status status;
+        check_mpi(MPI_Probe(source, tag, comm_, &status), "MPI_Probe");
+        int bytes = 0;
+        check_mpi(MPI_Get_count(&status, MPI_BYTE, &bytes), "MPI_Get_count");
+        const std::size_t at = received.size();
+        received.resize(at + static_cast<std::size_t>(bytes));
+        check_mpi(MPI_Recv(received.data() + at, bytes, MPI_BYTE, source, tag, comm_, MPI_STATUS_IGNORE), "MPI_Recv");
+    }
+    check_mpi(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    return received;
+}
+
 std::size_t Halo::num_export() const noexcept
 {
     std::size_t n = 0;

@@ -27,6 +27,15 @@ public:
     /// \post every ghost holds its owner's current position, velocity, angular velocity and film.
     void update(ParticleStore& store) const;
 
+    /// Sends to_owner[k] to ghost_source_ranks()[k] (the owners of this rank's ghosts) and
+    /// returns, concatenated in rank order, what the ranks holding this rank's particles as
+    /// ghosts sent here. Collective over the halo neighbours.
+    [[nodiscard]] std::vector<std::byte> send_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const;
+
+    /// Ranks that own this rank's ghosts, and which of them owns ghost slot `slot`.
+    [[nodiscard]] const std::vector<int>& ghost_source_ranks() const noexcept { return recv_ranks_; }
+    [[nodiscard]] std::size_t ghost_source_index(std::size_t slot) const noexcept;
+
     [[nodiscard]] std::size_t num_export() const noexcept;
     [[nodiscard]] std::size_t bytes_per_update() const noexcept { return num_export() * update_bytes_; }
     [[nodiscard]] std::size_t num_neighbor_ranks() const noexcept { return send_ranks_.size(); }

@@ -23,11 +23,11 @@ void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::v
 }
 
 std::size_t count_owned_contacts(const ParticleStore& s, const NeighborList& list,
-                                 const std::vector<PairResult>& results) noexcept
+                                 const std::vector<ContactHistory>& history) noexcept
 {
     std::size_t n = 0;
     for (std::size_t p = 0; p < list.num_pairs(); ++p)
-        if (results[p].active && !s.is_ghost(list.first[p])) ++n;
+        if (history[p].touching && !s.is_ghost(list.first[p])) ++n;
     return n;
 }
 

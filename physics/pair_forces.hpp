@@ -2,7 +2,10 @@
 // Particle-particle forces over a half neighbour list, in two passes:
 //  1. evaluate: every listed pair, in canonical orientation (i = lower gid), from bit-identical
 //     inputs, so an owned-ghost pair gives the same bits on both ranks that see it; the result
-//     goes to the pair's slot, the contact history is updated in place.
+//     goes to the pair's slot, the contact history is updated in place. With liquid, the
+//     capillary force of the bridge (volume as at the start of the step) is added outside the
+//     contact law, and the pair is flagged for the liquid events of the step (formation on a new
+//     contact, rupture beyond the rupture distance).
 //  2. gather: each owned particle adds the results of its incident pairs in the order of the
 //     partners' global ids (+f for the lower-gid end, -f for the other; negation is exact).
 // The sum, and with it the trajectory, is then the same on any number of ranks.
@@ -11,7 +14,9 @@
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "physics/contact_law.hpp"
+#include "physics/liquid_bridge.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace wetdem::physics {
@@ -23,41 +28,67 @@ struct PairResult {
     bool active;  ///< false: the pair exerts nothing this step
 };
 
-/// Forgets the elastic memory of a contact that has opened.
-inline void reset_contact(ContactHistory& h) noexcept
+/// Liquid event of a pair in the current step.
+enum class BridgeEvent : std::uint8_t { none, form, rupture };
+
+/// Forgets the elastic memory of a contact that has opened (a bridge, if any, stays).
+inline void open_contact(ContactHistory& h) noexcept
 {
     h.tangential_spring.setZero();
     h.rolling_spring.setZero();
     h.touching = false;
+    h.formed_dry = false;
 }
 
-/// Pass 1. \pre history.size() == list.num_pairs(); \post results.size() == list.num_pairs()
+/// Pass 1. `liquid` is nullptr for a dry run. \pre history.size() == list.num_pairs()
+/// \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
-                    const typename Law::Params& params, double dt, std::vector<ContactHistory>& history,
-                    std::vector<PairResult>& results)
+                    const typename Law::Params& params, const LiquidBridgeParams* liquid, double dt,
+                    std::vector<ContactHistory>& history, std::vector<PairResult>& results,
+                    std::vector<BridgeEvent>& events)
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
     results.resize(n_pairs);
+    events.assign(n_pairs, BridgeEvent::none);
     for (std::size_t p = 0; p < n_pairs; ++p) {
         const std::uint32_t i = list.first[p], j = list.second[p];
         const Vec3 d = grid.minimum_image(s.x[i] - s.x[j]);
         const double reach = s.radius[i] + s.radius[j];
+        const double dist2 = d.squaredNorm();
+        ContactHistory& h = history[p];
         PairResult& out = results[p];
-        if (d.squaredNorm() >= reach * reach) {
-            reset_contact(history[p]);
+        if (dist2 >= reach * reach && !h.wet) {
+            open_contact(h);
             out.active = false;
             continue;
         }
-        const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], s.radius[i],
-                                                       s.radius[j], s.mass[i], s.mass[j], dt);
-        const ContactForce f = Law::evaluate(state, params, history[p]);
-        history[p].touching = true;
-        out.force_on_first = f.force_on_i;
-        out.torque_on_first = f.torque_on_i;
-        out.torque_on_second = f.torque_on_j;
+        out.force_on_first.setZero();
+        out.torque_on_first.setZero();
+        out.torque_on_second.setZero();
         out.active = true;
+        if (dist2 < reach * reach) {
+            const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], s.radius[i],
+                                                           s.radius[j], s.mass[i], s.mass[j], dt);
+            const ContactForce f = Law::evaluate(state, params, h);
+            h.touching = true;
+            out.force_on_first = f.force_on_i;
+            out.torque_on_first = f.torque_on_i;
+            out.torque_on_second = f.torque_on_j;
+            if (liquid != nullptr && !h.wet && !h.formed_dry) events[p] = BridgeEvent::form;
+        } else {
+            open_contact(h);
+        }
+        if (liquid != nullptr && h.wet) {
+            const double dist = std::sqrt(dist2), separation = dist - reach, volume = h.bridge_volume();
+            if (separation > rupture_distance(*liquid, volume)) {
+                events[p] = BridgeEvent::rupture;
+            } else {
+                const double R = bridge_radius(s.radius[i], s.radius[j]);
+                out.force_on_first -= (capillary_force(*liquid, R, volume, separation) / dist) * d;
+            }
+        }
     }
 }
 
@@ -67,6 +98,6 @@ void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::v
 /// Number of touching pairs counted once over all ranks: a pair is counted by the rank that
 /// owns its lower-gid particle.
 [[nodiscard]] std::size_t count_owned_contacts(const ParticleStore& s, const NeighborList& list,
-                                               const std::vector<PairResult>& results) noexcept;
+                                               const std::vector<ContactHistory>& history) noexcept;
 
 }  // namespace wetdem::physics

@@ -1,0 +1,147 @@
+#include "physics/liquid_migration.hpp"
+
+#include <algorithm>
+
+namespace wetdem::physics {
+
+namespace {
+
+double pair_max_volume(const ParticleStore& s, const NeighborList& list, const LiquidBridgeParams& params,
+                       std::size_t p)
+{
+    return bridge_max_volume(params, bridge_radius(s.radius[list.first[p]], s.radius[list.second[p]]));
+}
+
+std::uint32_t partner_of(const NeighborList& list, const Incidence& e)
+{
+    return e.is_first ? list.second[e.pair] : list.first[e.pair];
+}
+
+}  // namespace
+
+void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
+                               const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
+                               const std::vector<double>& film_start, std::vector<BridgeUpdate>& updates)
+{
+    updates.resize(list.num_pairs());
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        updates[p].end[0] = {history[p].share_first, 0.0, false};
+        updates[p].end[1] = {history[p].share_second, 0.0, false};
+    }
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+        const Incidence* begin = list.incident_begin(i);
+        const Incidence* end = list.incident_end(i);
+        // Formation: draw from the film, partners in id order, never below zero.
+        double film = film_start[i];
+        for (const Incidence* e = begin; e != end; ++e) {
+            if (events[e->pair] != BridgeEvent::form) continue;
+            BridgeOffer& mine = updates[e->pair].end[e->is_first ? 0 : 1];
+            mine.changed = true;
+            const double available = film_start[i] + film_start[partner_of(list, *e)];
+            if (available <= params.v_min) continue;
+            const double v_max = pair_max_volume(s, list, params, e->pair);
+            const double want = available <= v_max ? film_start[i] : film_start[i] * (v_max / available);
+            mine.share = std::min(want, film);
+            film -= mine.share;
+        }
+        // Rupture: half of each ruptured bridge, in partner order, to the surviving bridges and the film.
+        for (const Incidence* e = begin; e != end; ++e) {
+            if (events[e->pair] != BridgeEvent::rupture) continue;
+            const double half = 0.5 * history[e->pair].bridge_volume();
+            std::size_t receivers = 0;
+            for (const Incidence* q = begin; q != end; ++q)
+                receivers += history[q->pair].wet && events[q->pair] != BridgeEvent::rupture;
+            if (receivers == 0 || params.distribution <= 0.0) {
+                film += half;
+                continue;
+            }
+            const double spread = params.distribution * half;
+            const double each = spread / static_cast<double>(receivers);
+            for (const Incidence* q = begin; q != end; ++q) {
+                if (!history[q->pair].wet || events[q->pair] == BridgeEvent::rupture) continue;
+                BridgeOffer& mine = updates[q->pair].end[q->is_first ? 0 : 1];
+                mine.share += each;
+                mine.added += each;
+                mine.changed = true;
+            }
+            film += half - spread;
+        }
+        s.film[i] = film;
+    }
+}
+
+void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
+                     const LiquidBridgeParams& params, const std::vector<double>& film_start,
+                     std::vector<ContactHistory>& history, std::vector<BridgeUpdate>& updates)
+{
+    // Per pair, the same arithmetic on every rank that holds it. `added` is reused to hold the
+    // excess each end takes back into its film.
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        ContactHistory& h = history[p];
+        BridgeOffer* end = updates[p].end;
+        if (events[p] == BridgeEvent::rupture) {
+            h.share_first = h.share_second = 0.0;
+            h.wet = false;
+            end[0].added = end[1].added = 0.0;
+            continue;
+        }
+        if (events[p] == BridgeEvent::form) {
+            const double available = film_start[list.first[p]] + film_start[list.second[p]];
+            const bool wet = available > params.v_min && end[0].share + end[1].share > 0.0;
+            h.share_first = wet ? end[0].share : 0.0;
+            h.share_second = wet ? end[1].share : 0.0;
+            h.wet = wet;
+            h.formed_dry = !wet;
+            end[0].added = end[1].added = 0.0;
+            continue;
+        }
+        if (!end[0].changed && !end[1].changed) {
+            end[0].added = end[1].added = 0.0;
+            continue;
+        }
+        const double v_max = pair_max_volume(s, list, params, p);
+        const double total = end[0].share + end[1].share;
+        double excess_first = 0.0, excess_second = 0.0;
+        if (total > v_max) {
+            const double excess = total - v_max;
+            const double added = end[0].added + end[1].added;
+            excess_first = added > 0.0 ? excess * (end[0].added / added) : 0.5 * excess;
+            excess_second = excess - excess_first;
+        }
+        h.share_first = end[0].share - excess_first;
+        h.share_second = end[1].share - excess_second;
+        end[0].added = excess_first;
+        end[1].added = excess_second;
+    }
+    // Excess back to the owned films, partners in id order.
+    for (std::size_t i = 0; i < s.num_owned(); ++i)
+        for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e) {
+            const double excess = updates[e->pair].end[e->is_first ? 0 : 1].added;
+            if (excess > 0.0) s.film[i] += excess;
+        }
+}
+
+LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history) noexcept
+{
+    LiquidTally t;
+    for (std::size_t i = 0; i < s.num_owned(); ++i) t.film += s.film[i];
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        const bool first_owned = !s.is_ghost(list.first[p]);
+        if (first_owned) t.bridges += history[p].share_first;
+        if (!s.is_ghost(list.second[p])) t.bridges += history[p].share_second;
+        if (first_owned && history[p].wet) ++t.bridge_count;
+    }
+    return t;
+}
+
+std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborList& list,
+                                        const std::vector<ContactHistory>& history)
+{
+    std::vector<double> liquid(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
+    for (std::size_t i = 0; i < s.num_owned(); ++i)
+        for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e)
+            liquid[i] += e->is_first ? history[e->pair].share_first : history[e->pair].share_second;
+    return liquid;
+}
+
+}  // namespace wetdem::physics

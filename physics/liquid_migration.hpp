@@ -1,0 +1,71 @@
+#pragma once
+// Liquid migration between particles (Mani et al. 2013 as updated by Roy et al. 2018; rules in
+// shared/PAPER.md), in phases that make the result independent of storage order and of the
+// decomposition. Only a particle's owner writes its film and its shares of its bridges.
+//
+//  A. local (per owned particle i, partners in global-id order), from the state at the start
+//     of the event phase:
+//     - formation with partner j: V_e = film_i + film_j, draw factor f = min(1, V_max / V_e);
+//       i offers min(f film_i, what is left of its film) (several formations debit the film in
+//       partner order and never below zero); V_e <= V_min forms no bridge;
+//     - rupture of a bridge V_b: i receives V_b / 2; C_D of it is spread evenly over i's other
+//       bridges that survive the step (added to i's shares), the rest, or all of it when i has
+//       no other wet bridge, goes to i's film.
+//  B. reconciliation (in drivers/, through parallel/): for each bridge whose other particle is a
+//     ghost, the owner's offered share and added liquid go to the ghost's owner.
+//  C. resolution, identical on every rank holding the pair: a formed bridge takes both offers
+//     (a contact that formed without liquid stays dry until it opens); a bridge that received
+//     liquid and exceeds V_max is capped, the excess E goes back to the films in proportion to
+//     what each side added; a ruptured bridge is emptied. Excess reaches owned films in
+//     partner-id order.
+// Units: m^3.
+#include "core/contact_history.hpp"
+#include "core/neighbor_list.hpp"
+#include "core/particle_store.hpp"
+#include "physics/liquid_bridge.hpp"
+#include "physics/pair_forces.hpp"
+
+#include <vector>
+
+namespace wetdem::physics {
+
+/// One end's contribution to a bridge in the current step.
+struct BridgeOffer {
+    double share = 0.0;  ///< the end's share after phase A (before the cap), m^3
+    double added = 0.0;  ///< liquid the end added to an existing bridge in phase A, m^3
+    bool changed = false;
+};
+
+/// Per-pair scratch of the event phase: [0] = first (lower gid) end, [1] = second end.
+struct BridgeUpdate {
+    BridgeOffer end[2];
+};
+
+/// Phase A. film_start: films of all particles (owned and ghost) at the start of the phase.
+/// \post updates[p].end[k] filled for the owned ends; owned films debited / credited.
+void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
+                               const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
+                               const std::vector<double>& film_start, std::vector<BridgeUpdate>& updates);
+
+/// Phase C. \pre the ghost ends of updates hold their owners' offers (phase B).
+/// \post history shares and flags final; owned films hold their returned excess.
+void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
+                     const LiquidBridgeParams& params, const std::vector<double>& film_start,
+                     std::vector<ContactHistory>& history, std::vector<BridgeUpdate>& updates);
+
+/// Sums over owned particles: films, own shares of bridges, and the count of bridges whose
+/// lower-gid particle is owned (each bridge once over all ranks).
+struct LiquidTally {
+    double film = 0.0;
+    double bridges = 0.0;
+    std::int64_t bridge_count = 0;
+    [[nodiscard]] double total() const noexcept { return film + bridges; }
+};
+[[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
+                                       const std::vector<ContactHistory>& history) noexcept;
+
+/// Liquid of each owned particle: its film plus its shares of its bridges, m^3.
+[[nodiscard]] std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborList& list,
+                                                      const std::vector<ContactHistory>& history);
+
+}  // namespace wetdem::physics
