@@ -131,7 +131,7 @@ TEST_CASE("Both springs are turned into the new contact plane, keeping their len
 {
     const double angle = 0.3;
     const Vec3 n_new(std::sin(angle), 0.0, std::cos(angle));
-    const Vec3 spring(1e-8, 2e-8, 0.0), rolling(0.0, 3e-4, 1e-4 * 0.0);  // both in the old plane (normal z)
+    const Vec3 spring(1e-8, 2e-8, 0.0), rolling(0.0, 3e-4, 0.0);  // both in the old plane (normal z)
     auto check_springs = [&](const ContactHistory& h) {
         CHECK_THAT(h.tangential_spring.dot(n_new), WithinAbs(0.0, 1e-15 * spring.norm()));
         CHECK_THAT(h.tangential_spring.norm(), WithinRel(spring.norm(), 1e-14));
@@ -143,7 +143,7 @@ TEST_CASE("Both springs are turned into the new contact plane, keeping their len
     };
     SECTION("Hertz-Mindlin")
     {
-        auto p = make_params(glass(0.9, 0.3, 0.5), glass(0.9, 0.3, 0.5));
+        const auto p = make_params(glass(0.9, 0.3, 0.5), glass(0.9, 0.3, 0.5));
         const PairState s = touching_pair(5e-6, Vec3::Zero(), n_new);
         ContactHistory h;
         h.tangential_spring = spring;
@@ -156,7 +156,7 @@ TEST_CASE("Both springs are turned into the new contact plane, keeping their len
     }
     SECTION("linear spring-dashpot")
     {
-        auto p = make_params(glass(0.9, 0.3, 0.5), glass(0.9, 0.3, 0.5), 0.5 * sphere_mass());
+        const auto p = make_params(glass(0.9, 0.3, 0.5), glass(0.9, 0.3, 0.5), 0.5 * sphere_mass());
         const PairState s = touching_pair(5e-6, Vec3::Zero(), n_new);
         ContactHistory h;
         h.tangential_spring = spring;
