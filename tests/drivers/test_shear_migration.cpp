@@ -12,30 +12,6 @@ using namespace wetdem;
 
 namespace {
 
-constexpr double k_wall_speed = 3.0;  // m/s
-
-io::SimulationSpec sheared_box()
-{
-    auto spec = testing::glass_box_spec(0, Vec3(0.06, 0.015, 0.015), {true, true, false});
-    spec.init.count = 560;
-    spec.init.lattice_gap = 0.02e-3;
-    spec.init.jitter = 0.01e-3;
-    spec.init.speed = 0.05;
-    spec.gravity = Vec3::Zero();
-    spec.box.wall_velocity[4] = Vec3(-k_wall_speed, 0.0, 0.0);  // zlo
-    spec.box.wall_velocity[5] = Vec3(k_wall_speed, 0.0, 0.0);   // zhi
-    return spec;
-}
-
-/// Initial particles with a linear shear profile v_x = u (2 z / H - 1) on top of the jitter.
-std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec)
-{
-    auto particles = drivers::make_initial_particles(spec);
-    const double height = spec.box.hi.z() - spec.box.lo.z();
-    for (auto& p : particles) p.v.x() += k_wall_speed * (2.0 * p.x.z() / height - 1.0);
-    return particles;
-}
-
 struct ShearOutcome {
     testing::RunState state;
     std::int64_t migrations = 0;
@@ -44,8 +20,8 @@ struct ShearOutcome {
 
 ShearOutcome run_shear(MPI_Comm comm, long steps)
 {
-    const auto spec = sheared_box();
-    drivers::Simulation sim(spec, sheared_particles(spec), comm);
+    const auto spec = testing::sheared_box_spec(false);
+    drivers::Simulation sim(spec, testing::sheared_particles(spec), comm);
     ShearOutcome out;
     for (long k = 1; k <= steps; ++k) {
         sim.advance();

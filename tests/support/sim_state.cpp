@@ -1,6 +1,8 @@
 #include "tests/support/sim_state.hpp"
 
+#include "drivers/scenario.hpp"
 #include "parallel/comm.hpp"
+#include "io/csv_particles.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -27,16 +29,19 @@ std::vector<T> unpack_all(const std::vector<std::byte>& bytes)
 
 bool same(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
 
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
 bool same(const ContactHistory& a, const ContactHistory& b)
 {
     return same(a.tangential_spring, b.tangential_spring) && same(a.rolling_spring, b.rolling_spring) &&
-           a.touching == b.touching;
+           same_bits(a.share_first, b.share_first) && same_bits(a.share_second, b.share_second) &&
+           a.touching == b.touching && a.wet == b.wet && a.formed_dry == b.formed_dry;
 }
 
 bool same(const ParticleState& a, const ParticleState& b)
 {
     if (a.gid != b.gid || !same(a.x, b.x) || !same(a.v, b.v) || !same(a.omega, b.omega) ||
-        std::memcmp(&a.film, &b.film, sizeof(double)) != 0)
+        !same_bits(a.film, b.film))
         return false;
     for (int w = 0; w < k_max_walls; ++w)
         if (!same(a.walls[w], b.walls[w])) return false;
@@ -113,6 +118,90 @@ io::SimulationSpec glass_box_spec(long n_target, Vec3 box_size, std::array<bool,
     spec.init.speed = 0.05;
     spec.time.dt = 2.5e-6;
     return spec;
+}
+
+io::SimulationSpec wet_box_spec(double distribution_coefficient)
+{
+    io::SimulationSpec spec = glass_box_spec(0, Vec3::Constant(0.02), {false, false, false});
+    spec.box.lo = Vec3::Constant(-0.01);
+    spec.box.hi = Vec3::Constant(0.01);
+    spec.gravity = Vec3::Zero();
+    spec.init.source = io::ParticleSource::Csv;  // particles are passed explicitly
+    spec.liquid.enabled = true;
+    spec.liquid.distribution_coefficient = distribution_coefficient;
+    return spec;
+}
+
+io::ParticleRecord bead(GlobalId id, const Vec3& x, const Vec3& v, double film)
+{
+    io::ParticleRecord p;
+    p.id = id;
+    p.x = x;
+    p.v = v;
+    p.radius = 1.25e-3;
+    p.film = film;
+    p.has_film = true;
+    return p;
+}
+
+namespace {
+constexpr double k_shear_wall_speed = 3.0;  // m/s
+}
+
+io::SimulationSpec sheared_box_spec(bool wet)
+{
+    auto spec = glass_box_spec(560, Vec3(0.06, 0.015, 0.015), {true, true, false});
+    spec.init.lattice_gap = 0.02e-3;
+    spec.init.jitter = 0.01e-3;
+    spec.init.speed = 0.05;
+    spec.gravity = Vec3::Zero();
+    spec.box.wall_velocity[4] = Vec3(-k_shear_wall_speed, 0.0, 0.0);  // zlo
+    spec.box.wall_velocity[5] = Vec3(k_shear_wall_speed, 0.0, 0.0);   // zhi
+    spec.liquid.enabled = wet;
+    return spec;
+}
+
+std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec)
+{
+    auto particles = drivers::make_initial_particles(spec);
+    const double height = spec.box.hi.z() - spec.box.lo.z();
+    for (auto& p : particles) p.v.x() += k_shear_wall_speed * (2.0 * p.x.z() / height - 1.0);
+    return particles;
+}
+
+double bridge_volume(const drivers::Simulation& sim, GlobalId a, GlobalId b)
+{
+    const auto h = sim.contact_history(a, b);
+    const double mine = !h ? -1.0 : (h->wet ? h->bridge_volume() : 0.0);
+    return parallel::allreduce(mine, parallel::Op::Max, sim.comm());
+}
+
+namespace {
+long owned_slot(const drivers::Simulation& sim, GlobalId id)
+{
+    const ParticleStore& s = sim.particles();
+    for (std::size_t i = 0; i < s.num_owned(); ++i)
+        if (s.gid[i] == id) return static_cast<long>(i);
+    return -1;
+}
+}  // namespace
+
+double film_of(const drivers::Simulation& sim, GlobalId id)
+{
+    const long i = owned_slot(sim, id);
+    return parallel::allreduce(i >= 0 ? sim.particles().film[i] : -1.0, parallel::Op::Max, sim.comm());
+}
+
+void set_film(drivers::Simulation& sim, GlobalId id, double film)
+{
+    const long i = owned_slot(sim, id);
+    if (i >= 0) sim.particles().film[i] = film;
+}
+
+void set_velocity(drivers::Simulation& sim, GlobalId id, const Vec3& v)
+{
+    const long i = owned_slot(sim, id);
+    if (i >= 0) sim.particles().v[i] = v;
 }
 
 }  // namespace wetdem::testing

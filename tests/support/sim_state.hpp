@@ -41,4 +41,31 @@ RunState run_and_gather(const io::SimulationSpec& spec, MPI_Comm comm, long step
 /// n_target particles, lattice filled bottom-up.
 io::SimulationSpec glass_box_spec(long n_target, Vec3 box_size, std::array<bool, 3> periodic);
 
+/// A closed 20 mm box without gravity, liquid on (beta 0.6, theta 20 deg, C_D given), for
+/// hand-placed particles.
+io::SimulationSpec wet_box_spec(double distribution_coefficient);
+
+/// A particle record of the paper's bead at x with velocity v and film volume `film`.
+io::ParticleRecord bead(GlobalId id, const Vec3& x, const Vec3& v, double film);
+
+/// Volume of the bridge between a and b, from whichever rank lists the pair; -1 when no rank
+/// lists it, 0 when listed without a bridge. Collective.
+double bridge_volume(const drivers::Simulation& sim, GlobalId a, GlobalId b);
+
+/// Film of particle `id` from its owner. Collective.
+double film_of(const drivers::Simulation& sim, GlobalId id);
+
+/// Sets the film (and optionally the velocity) of particle `id` on its owner (test set-ups).
+void set_film(drivers::Simulation& sim, GlobalId id, double film);
+void set_velocity(drivers::Simulation& sim, GlobalId id, const Vec3& v);
+
+/// 560 beads between two walls moving at -+3 m/s in x (periodic in x and y, no gravity): a
+/// shear flow that carries particles across rank boundaries; with liquid on if `wet`.
+io::SimulationSpec sheared_box_spec(bool wet);
+/// Its particles, with a linear shear profile v_x = u (2 z / H - 1) added to the jitter.
+std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec);
+
+/// Volume of one bead of the paper, m^3.
+constexpr double k_bead_volume = 4.0 / 3.0 * 3.14159265358979323846 * 1.25e-3 * 1.25e-3 * 1.25e-3;
+
 }  // namespace wetdem::testing
