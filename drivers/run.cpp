@@ -16,10 +16,13 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 namespace wetdem::drivers {
 
 namespace {
+
+constexpr int k_histogram_bins = 40;  ///< bins of V_b / V_max in bridge_volume_histogram.csv
 
 double wall_clock()
 {
@@ -59,16 +62,36 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     const std::int64_t audit_every = std::max<std::int64_t>(1, spec.parallel.audit_interval);
     io::SeriesWriter series(comm, cl.out_dir + "/series.csv",
                             {"time", "kinetic_energy", "particles", "contacts", "steps_per_second", "imbalance",
-                             "wall_angle_deg", "rebuilds"});
+                             "wall_angle_deg", "rebuilds", "total_liquid", "film_volume", "bridge_volume", "bridges",
+                             "mean_bridge_volume", "bridges_per_particle", "liquid_drift"});
+    std::vector<std::string> histogram_columns{"time"};
+    for (int b = 0; b < k_histogram_bins; ++b) {
+        char name[48];
+        std::snprintf(name, sizeof name, "vb_over_vmax_%.3f_%.3f", double(b) / k_histogram_bins, double(b + 1) / k_histogram_bins);
+        histogram_columns.emplace_back(name);
+    }
+    std::optional<io::SeriesWriter> histogram;
+    if (sim.wet()) histogram.emplace(comm, cl.out_dir + "/bridge_volume_histogram.csv", histogram_columns);
     io::ProgressLine progress(rank, spec.output.progress_interval, std::cout);
     const double n_particles = static_cast<double>(sim.particles().num_owned());
     const double total_particles = parallel::allreduce(n_particles, parallel::Op::Sum, comm);
 
+    double drift = 0.0;
     auto write_row = [&](double steps_per_second) {
         const double imbalance = parallel::load_imbalance(sim.particles().num_owned(), comm);
+        const physics::LiquidTally liquid = sim.total_liquid();
+        drift = sim.liquid_drift();
+        const double bridges = static_cast<double>(liquid.bridge_count);
         series.write_row({sim.time(), sim.total_kinetic_energy(), total_particles,
                           static_cast<double>(sim.total_contacts()), steps_per_second, imbalance,
-                          sim.wall_angle() * 180.0 / 3.14159265358979323846, static_cast<double>(sim.rebuilds())});
+                          sim.wall_angle() * 180.0 / 3.14159265358979323846, static_cast<double>(sim.rebuilds()),
+                          liquid.total(), liquid.film, liquid.bridges, bridges,
+                          bridges > 0 ? liquid.bridges / bridges : 0.0, 2.0 * bridges / total_particles, drift});
+        if (histogram) {
+            std::vector<double> row{sim.time()};
+            for (const std::int64_t n : sim.bridge_volume_histogram(k_histogram_bins)) row.push_back(static_cast<double>(n));
+            histogram->write_row(row);
+        }
         return imbalance;
     };
     write_row(0.0);
@@ -89,7 +112,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
             last_row_wall = now;
             last_row_step = sim.step();
         }
-        progress.update({sim.time(), static_cast<double>(n_steps) * spec.time.dt, sim.step(), imbalance, 0.0});
+        progress.update({sim.time(), static_cast<double>(n_steps) * spec.time.dt, sim.step(), imbalance, drift});
         sim.timer().mark(Phase::Output);
     }
     const double wall_seconds = wall_clock() - start;
@@ -97,6 +120,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     io::write_final_csv(sim.particles(), comm, cl.out_dir + "/final.csv");
     const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
     const double pss = total_particles * static_cast<double>(sim.step()) / std::max(wall_seconds, 1e-9);
+    const physics::LiquidTally liquid = sim.total_liquid();
     const std::vector<io::SummaryEntry> summary{
         {"scenario", spec.scenario == io::Scenario::Drum ? "drum" : "box"},
         {"contact_model", law_name(spec)},
@@ -114,6 +138,14 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         {"imbalance", imbalance},
         {"halo_bytes_per_step", halo_bytes},
         {"wall_angle_deg", sim.wall_angle() * 180.0 / 3.14159265358979323846},
+        {"liquid", sim.wet()},
+        {"liquid_initial", sim.initial_liquid()},
+        {"liquid_final", liquid.total()},
+        {"liquid_relative_drift", sim.liquid_drift()},
+        {"film_volume", liquid.film},
+        {"bridge_volume", liquid.bridges},
+        {"bridges", liquid.bridge_count},
+        {"mean_bridge_volume", liquid.bridge_count > 0 ? liquid.bridges / static_cast<double>(liquid.bridge_count) : 0.0},
     };
     io::write_summary_json(comm, cl.out_dir + "/summary.json", summary);
     if (rank == 0)

@@ -260,6 +260,22 @@ physics::LiquidTally Simulation::total_liquid() const
     return t;
 }
 
+std::vector<std::int64_t> Simulation::bridge_volume_histogram(int bins) const
+{
+    std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
+    if (liquid_) {
+        for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+            if (!pair_history_[p].wet || store_.is_ghost(list_.first[p])) continue;
+            const double v_max = physics::bridge_max_volume(
+                *liquid_, physics::bridge_radius(store_.radius[list_.first[p]], store_.radius[list_.second[p]]));
+            const double fraction = pair_history_[p].bridge_volume() / v_max;
+            ++counts[static_cast<std::size_t>(std::clamp(static_cast<int>(fraction * bins), 0, bins - 1))];
+        }
+    }
+    parallel::allreduce(counts, parallel::Op::Sum, comm_);
+    return counts;
+}
+
 std::vector<double> Simulation::liquid_per_particle() const
 {
     return physics::liquid_per_particle(store_, list_, pair_history_);

@@ -91,6 +91,9 @@ public:
     static constexpr double k_max_liquid_drift = 1e-12;
     [[nodiscard]] bool wet() const noexcept { return liquid_.has_value(); }
     [[nodiscard]] const std::optional<physics::LiquidBridgeParams>& liquid_params() const noexcept { return liquid_; }
+    /// Counts of bridges by V_b / V_max in `bins` equal bins over [0, 1], each bridge once
+    /// over all ranks. Collective.
+    [[nodiscard]] std::vector<std::int64_t> bridge_volume_histogram(int bins) const;
     /// Film plus own bridge shares of each owned particle (same order as the store), m^3.
     [[nodiscard]] std::vector<double> liquid_per_particle() const;
 
