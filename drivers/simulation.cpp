@@ -35,6 +35,8 @@ Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::Par
         liquid_ = physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
                                                      spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
                                                      spec.liquid.distribution_coefficient);
+    if (liquid_ && spec.liquid.wall_bridges)
+        wall_bridges_ = physics::WallBridgeParams{*liquid_, spec.liquid.wall_beta, spec.liquid.wall_v_max};
     initialise(particles);
 }
 
@@ -288,6 +290,7 @@ void Simulation::liquid_events()
     physics::apply_local_liquid_events(store_, list_, events_, *liquid_, pair_history_, film_start_, updates_);
     reconcile_bridges();
     physics::resolve_bridges(store_, list_, events_, *liquid_, film_start_, pair_history_, updates_);
+    if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, *wall_bridges_);
     timer_.mark(Phase::Liquid);
 }
 

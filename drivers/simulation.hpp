@@ -17,6 +17,7 @@
 #include "parallel/halo.hpp"
 #include "physics/liquid_migration.hpp"
 #include "physics/pair_forces.hpp"
+#include "physics/wall_bridges.hpp"
 #include "physics/walls.hpp"
 
 #include <mpi.h>
@@ -125,6 +126,7 @@ private:
     std::vector<ContactHistory> pair_history_;
     std::vector<physics::PairResult> pair_results_;
     std::optional<physics::LiquidBridgeParams> liquid_;
+    std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::BridgeEvent> events_;
     std::vector<physics::BridgeUpdate> updates_;
     std::vector<double> film_start_;

@@ -124,7 +124,10 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
 LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history) noexcept
 {
     LiquidTally t;
-    for (std::size_t i = 0; i < s.num_owned(); ++i) t.film += s.film[i];
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+        t.film += s.film[i];
+        for (const WallHistory& w : s.wall_history[i]) t.bridges += w.share_first;  // wall bridges
+    }
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const bool first_owned = !s.is_ghost(list.first[p]);
         if (first_owned) t.bridges += history[p].share_first;
@@ -138,9 +141,11 @@ std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborLi
                                         const std::vector<ContactHistory>& history)
 {
     std::vector<double> liquid(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
-    for (std::size_t i = 0; i < s.num_owned(); ++i)
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
         for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e)
             liquid[i] += e->is_first ? history[e->pair].share_first : history[e->pair].share_second;
+        for (const WallHistory& w : s.wall_history[i]) liquid[i] += w.share_first;
+    }
     return liquid;
 }
 

@@ -53,8 +53,8 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
                      const LiquidBridgeParams& params, const std::vector<double>& film_start,
                      std::vector<ContactHistory>& history, std::vector<BridgeUpdate>& updates);
 
-/// Sums over owned particles: films, own shares of bridges, and the count of bridges whose
-/// lower-gid particle is owned (each bridge once over all ranks).
+/// Sums over owned particles: films, own shares of bridges (wall bridges included), and the
+/// count of particle-particle bridges whose lower-gid particle is owned (each once over all ranks).
 struct LiquidTally {
     double film = 0.0;
     double bridges = 0.0;
@@ -64,7 +64,7 @@ struct LiquidTally {
 [[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
                                        const std::vector<ContactHistory>& history) noexcept;
 
-/// Liquid of each owned particle: its film plus its shares of its bridges, m^3.
+/// Liquid of each owned particle: its film plus its shares of its bridges (walls included), m^3.
 [[nodiscard]] std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborList& list,
                                                       const std::vector<ContactHistory>& history);
 

@@ -164,3 +164,25 @@ TEST_CASE("A contact formed with dry films stays dry while it lasts and wets on 
     sim.advance();
     CHECK_THAT(testing::bridge_volume(sim, 1, 2), WithinRel(2 * film, 1e-14));
 }
+
+TEST_CASE("With wall bridges on, a wet bead on the floor forms a wall bridge, is held by it and gets it back on rupture",
+          "[drivers][liquid][mpi]")
+{
+    auto spec = testing::wet_box_spec(0.5);
+    spec.liquid.wall_bridges = true;
+    spec.liquid.wall_beta = 0.1;
+    const double film = 0.05 * k_bead_volume;  // more than V_max,w = 0.1 r^3
+    const double floor = spec.box.lo.z();
+    const std::vector<io::ParticleRecord> beads{bead(1, Vec3(0, 0, floor + r + 0.02e-3), Vec3(0, 0, -0.1), film)};
+    drivers::Simulation sim(spec, beads, MPI_COMM_WORLD);
+    const double v_max_w = 0.1 * r * r * r;
+    for (int k = 0; k < 200; ++k) sim.advance();
+    // the bridge took V_max,w and pulls the bead to the floor (f_max = 4 pi r sigma cos theta)
+    CHECK_THAT(testing::film_of(sim, 1), WithinRel(film - v_max_w, 1e-14));
+    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+    // pull it off fast: the bridge ruptures and all of it returns to the film
+    testing::set_velocity(sim, 1, Vec3(0, 0, 2.0));
+    for (int k = 0; k < 400; ++k) sim.advance();
+    CHECK_THAT(testing::film_of(sim, 1), WithinRel(film, 1e-14));
+    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+}
