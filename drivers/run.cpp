@@ -49,6 +49,8 @@ void print_profile(const Simulation& sim, double wall_seconds)
 int simulate(const io::CommandLine& cl, MPI_Comm comm)
 {
     const int rank = parallel::rank(comm);
+    if (!cl.restart.empty())
+        throw io::CaseError("--restart " + cl.restart + ": restarting from a checkpoint is not available yet");
     io::SimulationSpec spec = io::load_case(cl.case_path, cl.overrides);
     if (cl.end_time) {
         if (!(*cl.end_time >= 0.0)) throw io::CaseError("--end-time must be >= 0");

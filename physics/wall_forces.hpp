@@ -30,11 +30,14 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const typ
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         for (std::size_t w = 0; w < walls.size(); ++w) {
             WallHistory& history = s.wall_history[i][w];
-            const WallContact c = wall_contact(walls[w], s.x[i], s.radius[i]);
+            const bool clear = clear_of_wall(walls[w], s.x[i], s.radius[i]);
+            const WallContact c = clear ? WallContact{} : wall_contact(walls[w], s.x[i], s.radius[i]);
             if (!c.touching) {  // forget the elastic memory; liquid state belongs to the liquid model
-                history.tangential_spring.setZero();
-                history.rolling_spring.setZero();
-                history.touching = false;
+                if (history.touching) {
+                    history.tangential_spring.setZero();
+                    history.rolling_spring.setZero();
+                    history.touching = false;
+                }
                 continue;
             }
             PairState state;

@@ -53,6 +53,15 @@ struct WallContact {
     return w.velocity + w.omega_wall.cross(q);
 }
 
+/// Cheap test that a sphere at x with radius r does not touch wall w (no square root): false
+/// means "maybe touching", then wall_contact() decides.
+[[nodiscard]] inline bool clear_of_wall(const Wall& w, const Vec3& x, double r) noexcept
+{
+    if (w.shape == WallShape::plane) return (x - w.point).dot(w.normal) >= r;
+    const double inner = w.radius - r;
+    return inner > 0.0 && x.x() * x.x() + x.z() * x.z() < inner * inner;
+}
+
 /// Contact of a sphere at x with radius r with wall w (see the header). A sphere centred on the
 /// cylinder axis has no defined normal and is reported as not touching.
 [[nodiscard]] inline WallContact wall_contact(const Wall& w, const Vec3& x, double r) noexcept
