@@ -6,9 +6,9 @@
 
 namespace wetdem {
 
-enum class Phase { Integrate, Halo, Rebuild, Pairs, Walls, Liquid, Audit, Output, Count };
+enum class Phase { Integrate, Halo, Rebuild, Pairs, Gather, Walls, Liquid, Audit, Output, Count };
 constexpr std::array<const char*, static_cast<int>(Phase::Count)> k_phase_names{
-    {"integrate", "halo update", "rebuild (migrate, halo, neighbour list)", "pairs", "walls", "liquid events and reconciliation", "audits", "output"}};
+    {"integrate", "halo update", "rebuild (migrate, halo, neighbour list)", "pairs", "pair force gather (partner-id order)", "walls", "liquid events and reconciliation", "audits", "output"}};
 
 class PhaseTimer {
 public:

@@ -120,8 +120,9 @@ void Simulation::compute_forces()
             using Law = typename std::decay_t<decltype(model)>::Law;
             physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &*liquid_ : nullptr, dt_,
                                          pair_history_, pair_results_, events_);
-            physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Pairs);
+            physics::gather_pair_forces(store_, list_, pair_results_);
+            timer_.mark(Phase::Gather);
             physics::add_wall_forces<Law>(store_, walls_, model.wall, dt_);
             timer_.mark(Phase::Walls);
         },
