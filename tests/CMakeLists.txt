@@ -26,3 +26,78 @@ set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
              OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
 get_property(_all_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+
+# ==============================================================================================
+# BEGIN tests/cli: the real executable under mpiexec (decomposition invariance, error messages)
+# ==============================================================================================
+# Invariance (issue #7): the drum cases of tests/cli/ start from a spun-up bed
+# (tests/data/drum_spun.csv). A fixture runs each case on 1 rank; every other entry runs it on
+# N ranks and requires final.csv to be byte for byte the 1-rank one (tests/cli/compare_runs.sh).
+#   ctest -R invariance --output-on-failure --timing
+set(WETDEM_INVARIANCE_STEPS 20000 CACHE STRING
+    "time steps (dt = 2.5e-6 s) of the invariance runs of tests/cli/; must be even")
+math(EXPR _cli_end_us "${WETDEM_INVARIANCE_STEPS} * 5 / 2")        # steps x 2.5 us
+math(EXPR _cli_rebalance_step "${WETDEM_INVARIANCE_STEPS} / 2")    # forced re-balance half way
+set(_cli_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(_cli_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+set(_cli_tests)
+
+foreach(_case drum_spun drum_spun_wet)
+  set(_out ${CMAKE_BINARY_DIR}/invariance/${_case})
+  set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
+           --case ${_cli_dir}/${_case}.toml)
+  if(_case MATCHES "_wet$")
+    list(APPEND _run --max-liquid-drift 1e-12)
+  endif()
+  set(_time -- --end-time ${_cli_end_us}e-6)
+
+  add_test(NAME invariance_${_case}_np1 COMMAND ${_run} --np 1 --out ${_out}/np1 ${_time})
+  set_tests_properties(invariance_${_case}_np1 PROPERTIES FIXTURES_SETUP invariance_${_case} PROCESSORS 1)
+  list(APPEND _cli_tests invariance_${_case}_np1)
+
+  foreach(_np 2 3 4)
+    add_test(NAME invariance_${_case}_np${_np}
+             COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1 ${_time})
+    set_tests_properties(invariance_${_case}_np${_np} PROPERTIES
+                         FIXTURES_REQUIRED invariance_${_case} PROCESSORS ${_np})
+    list(APPEND _cli_tests invariance_${_case}_np${_np})
+  endforeach()
+
+  add_test(NAME invariance_${_case}_np3_rebalance
+           COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 ${_time}
+                   --set parallel.force_rebalance_step=${_cli_rebalance_step})
+  set_tests_properties(invariance_${_case}_np3_rebalance PROPERTIES
+                       FIXTURES_REQUIRED invariance_${_case} PROCESSORS 3)
+  list(APPEND _cli_tests invariance_${_case}_np3_rebalance)
+endforeach()
+set_tests_properties(${_cli_tests} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 600)
+
+# Command-line errors: a non-zero exit code and exactly one "wetdem: error: ..." line on stderr
+# (printed by one rank only) that names the culprit (tests/cli/expect_error.sh). Each takes seconds.
+set(_cli_wetdem2 ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe $<TARGET_FILE:wetdem>)
+set(_cli_case ${_cli_dir}/drum_spun.toml)
+set(_cli_error_out ${CMAKE_BINARY_DIR}/cli_errors)
+function(_cli_error_test name expected)
+  add_test(NAME cli_error_${name} COMMAND ${_cli_dir}/expect_error.sh "${expected}" -- ${ARGN})
+  set_tests_properties(cli_error_${name} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 60 PROCESSORS 2
+                       PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+endfunction()
+_cli_error_test(unknown_key "drum.rmp"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/unknown_key --set drum.rmp=3)
+_cli_error_test(wrong_type "drum.rpm"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/wrong_type --set drum.rpm=fast)
+_cli_error_test(negative_radius "particle.radius"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/negative_radius --set particle.radius=-1)
+_cli_error_test(dt_too_large "Rayleigh"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/dt_too_large --set time.dt=1e-4)
+_cli_error_test(particle_outside "particle 7 "
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/particle_outside
+                --set init.csv_file=outside_particle.csv)
+_cli_error_test(missing_case_file "no_such_case.toml"
+                ${_cli_wetdem2} ${_cli_dir}/no_such_case.toml --out ${_cli_error_out}/missing_case_file)
+_cli_error_test(output_dir "/proc/forbidden/x"
+                ${_cli_wetdem2} ${_cli_case} --out /proc/forbidden/x)
+# ==============================================================================================
+# END tests/cli
+# ==============================================================================================
