@@ -8,7 +8,7 @@
 namespace wetdem {
 
 CellGrid::CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic)
-    : lo_(lo), hi_(hi), length_(hi - lo), periodic_(periodic)
+    : lo_(lo), hi_(hi), length_(hi - lo), periodic_(periodic), any_periodic_(periodic[0] || periodic[1] || periodic[2])
 {
     if (!(min_cell_size > 0.0)) throw std::invalid_argument("CellGrid: cell size must be positive");
     for (int k = 0; k < 3; ++k) {
@@ -68,14 +68,5 @@ Vec3 CellGrid::wrap(Vec3 x) const noexcept
     return x;
 }
 
-Vec3 CellGrid::minimum_image(Vec3 d) const noexcept
-{
-    for (int k = 0; k < 3; ++k) {
-        if (!periodic_[k]) continue;
-        if (d[k] > 0.5 * length_[k]) d[k] -= length_[k];
-        else if (d[k] < -0.5 * length_[k]) d[k] += length_[k];
-    }
-    return d;
-}
 
 }  // namespace wetdem

@@ -39,13 +39,24 @@ public:
     /// Position mapped into [lo, hi) along periodic directions (one period at most).
     [[nodiscard]] Vec3 wrap(Vec3 x) const noexcept;
 
-    /// Displacement d mapped to its minimum image along periodic directions.
-    [[nodiscard]] Vec3 minimum_image(Vec3 d) const noexcept;
+    /// Displacement d mapped to its minimum image along periodic directions (inline: it is in
+    /// the pair loop).
+    [[nodiscard]] Vec3 minimum_image(Vec3 d) const noexcept
+    {
+        if (!any_periodic_) return d;
+        for (int k = 0; k < 3; ++k) {
+            if (!periodic_[k]) continue;
+            if (d[k] > 0.5 * length_[k]) d[k] -= length_[k];
+            else if (d[k] < -0.5 * length_[k]) d[k] += length_[k];
+        }
+        return d;
+    }
 
 private:
     Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Ones(), h_ = Vec3::Ones(), length_ = Vec3::Ones();
     std::array<int, 3> n_{{1, 1, 1}};
     std::array<bool, 3> periodic_{{false, false, false}};
+    bool any_periodic_ = false;
 };
 
 }  // namespace wetdem

@@ -287,10 +287,11 @@ std::vector<double> Simulation::liquid_per_particle() const
 void Simulation::liquid_events()
 {
     timer_.restart();
-    film_start_ = store_.film;
-    physics::apply_local_liquid_events(store_, list_, events_, *liquid_, pair_history_, film_start_, updates_);
+    liquid_step_.begin(list_.num_pairs());
+    liquid_step_.film_start = store_.film;
+    physics::apply_local_liquid_events(store_, list_, events_, *liquid_, pair_history_, liquid_step_);
     reconcile_bridges();
-    physics::resolve_bridges(store_, list_, events_, *liquid_, film_start_, pair_history_, updates_);
+    physics::resolve_bridges(store_, list_, events_, *liquid_, pair_history_, liquid_step_);
     if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, *wall_bridges_);
     timer_.mark(Phase::Liquid);
 }
@@ -303,11 +304,11 @@ void Simulation::reconcile_bridges()
         double share, added;
     };
     std::vector<std::vector<std::byte>> out(halo_.ghost_source_ranks().size());
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+    for (const std::uint32_t p : liquid_step_.touched_pairs()) {
         const std::uint32_t a = list_.first[p], b = list_.second[p];
         if (store_.is_ghost(a) == store_.is_ghost(b)) continue;  // both owned: nothing to send
         const int mine = store_.is_ghost(a) ? 1 : 0;
-        const physics::BridgeOffer& offer = updates_[p].end[mine];
+        const physics::BridgeOffer& offer = liquid_step_[p].end[mine];
         if (!offer.changed) continue;
         const std::uint32_t ghost = mine == 0 ? b : a;
         const Offer record{store_.gid[ghost], store_.gid[mine == 0 ? a : b], offer.share, offer.added};
@@ -329,7 +330,7 @@ void Simulation::reconcile_bridges()
         if (e == end || store_.gid[e->is_first ? list_.second[e->pair] : list_.first[e->pair]] != record.from)
             throw std::logic_error("bridge reconciliation: particle " + std::to_string(record.to) + " has no pair with " +
                                    std::to_string(record.from));
-        physics::BridgeOffer& theirs = updates_[e->pair].end[e->is_first ? 1 : 0];
+        physics::BridgeOffer& theirs = liquid_step_.touch(e->pair, pair_history_[e->pair]).end[e->is_first ? 1 : 0];
         theirs = {record.share, record.added, true};
     }
 }

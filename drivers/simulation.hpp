@@ -128,8 +128,7 @@ private:
     std::optional<physics::LiquidBridgeParams> liquid_;
     std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::BridgeEvent> events_;
-    std::vector<physics::BridgeUpdate> updates_;
-    std::vector<double> film_start_;
+    physics::LiquidStep liquid_step_;
     std::unordered_map<GlobalId, std::uint32_t> owned_index_;
     double liquid_initial_ = 0.0;
     std::vector<Vec3> x_at_build_;

@@ -22,6 +22,7 @@ namespace wetdem::physics {
 struct LiquidBridgeParams {
     double sigma_cos_theta = 0.0;   ///< sigma cos(theta), N/m
     double rupture_factor = 1.0;    ///< 1 + theta/2 (theta in rad), -
+    double rupture_factor_cubed = 1.0;  ///< (1 + theta/2)^3, for the test without a cube root
     double beta = 0.0;              ///< V_max = beta R^3 when v_max_absolute == 0, -
     double v_max_absolute = 0.0;    ///< m^3, > 0 replaces beta
     double v_min = 0.0;             ///< no bridge forms when the available liquid is <= v_min, m^3
@@ -32,7 +33,8 @@ struct LiquidBridgeParams {
                                                                   double v_max_absolute, double v_min,
                                                                   double distribution) noexcept
 {
-    return {sigma * std::cos(contact_angle_rad), 1.0 + 0.5 * contact_angle_rad, beta, v_max_absolute, v_min, distribution};
+    const double factor = 1.0 + 0.5 * contact_angle_rad;
+    return {sigma * std::cos(contact_angle_rad), factor, factor * factor * factor, beta, v_max_absolute, v_min, distribution};
 }
 
 /// R = 2 r_i r_j / (r_i + r_j), m.
@@ -48,6 +50,12 @@ struct LiquidBridgeParams {
 [[nodiscard]] inline double rupture_distance(const LiquidBridgeParams& p, double volume) noexcept
 {
     return p.rupture_factor * std::cbrt(volume);
+}
+
+/// separation > rupture_distance(volume), decided as S^3 > (1 + theta/2)^3 V without a cube root.
+[[nodiscard]] inline bool bridge_ruptures(const LiquidBridgeParams& p, double volume, double separation) noexcept
+{
+    return separation > 0.0 && separation * separation * separation > p.rupture_factor_cubed * volume;
 }
 
 /// Magnitude of the attractive capillary force, N. \pre volume >= 0, separation <= rupture distance

@@ -19,23 +19,64 @@ std::uint32_t partner_of(const NeighborList& list, const Incidence& e)
 
 }  // namespace
 
+void LiquidStep::begin(std::size_t n_pairs)
+{
+    if (stamp_.size() != n_pairs) {
+        updates_.resize(n_pairs);
+        stamp_.assign(n_pairs, 0);
+        now_ = 0;
+    }
+    if (++now_ == 0) {  // wrapped around: no stamp may look current
+        std::fill(stamp_.begin(), stamp_.end(), 0);
+        now_ = 1;
+    }
+    touched_.clear();
+}
+
+BridgeUpdate& LiquidStep::touch(std::uint32_t p, const ContactHistory& h)
+{
+    if (stamp_[p] != now_) {
+        stamp_[p] = now_;
+        updates_[p].end[0] = {h.share_first, 0.0, false};
+        updates_[p].end[1] = {h.share_second, 0.0, false};
+        touched_.push_back(p);
+    }
+    return updates_[p];
+}
+
+namespace {
+
+/// The owned ends of the given pairs, each once, in storage order.
+std::vector<std::uint32_t> owned_ends(const ParticleStore& s, const NeighborList& list,
+                                      const std::vector<std::uint32_t>& pairs)
+{
+    std::vector<std::uint32_t> ends;
+    for (const std::uint32_t p : pairs)
+        for (const std::uint32_t i : {list.first[p], list.second[p]})
+            if (!s.is_ghost(i)) ends.push_back(i);
+    std::sort(ends.begin(), ends.end());
+    ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+    return ends;
+}
+
+}  // namespace
+
 void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
                                const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
-                               const std::vector<double>& film_start, std::vector<BridgeUpdate>& updates)
+                               LiquidStep& step)
 {
-    updates.resize(list.num_pairs());
-    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
-        updates[p].end[0] = {history[p].share_first, 0.0, false};
-        updates[p].end[1] = {history[p].share_second, 0.0, false};
-    }
-    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+    const std::vector<double>& film_start = step.film_start;
+    for (std::uint32_t p = 0; p < list.num_pairs(); ++p)
+        if (events[p] != BridgeEvent::none) step.touch(p, history[p]);
+    const std::vector<std::uint32_t> event_pairs = step.touched_pairs();
+    for (const std::uint32_t i : owned_ends(s, list, event_pairs)) {
         const Incidence* begin = list.incident_begin(i);
         const Incidence* end = list.incident_end(i);
         // Formation: draw from the film, partners in id order, never below zero.
         double film = film_start[i];
         for (const Incidence* e = begin; e != end; ++e) {
             if (events[e->pair] != BridgeEvent::form) continue;
-            BridgeOffer& mine = updates[e->pair].end[e->is_first ? 0 : 1];
+            BridgeOffer& mine = step.touch(e->pair, history[e->pair]).end[e->is_first ? 0 : 1];
             mine.changed = true;
             const double available = film_start[i] + film_start[partner_of(list, *e)];
             if (available <= params.v_min) continue;
@@ -59,7 +100,7 @@ void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const
             const double each = spread / static_cast<double>(receivers);
             for (const Incidence* q = begin; q != end; ++q) {
                 if (!history[q->pair].wet || events[q->pair] == BridgeEvent::rupture) continue;
-                BridgeOffer& mine = updates[q->pair].end[q->is_first ? 0 : 1];
+                BridgeOffer& mine = step.touch(q->pair, history[q->pair]).end[q->is_first ? 0 : 1];
                 mine.share += each;
                 mine.added += each;
                 mine.changed = true;
@@ -71,14 +112,14 @@ void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const
 }
 
 void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                     const LiquidBridgeParams& params, const std::vector<double>& film_start,
-                     std::vector<ContactHistory>& history, std::vector<BridgeUpdate>& updates)
+                     const LiquidBridgeParams& params, std::vector<ContactHistory>& history, LiquidStep& step)
 {
     // Per pair, the same arithmetic on every rank that holds it. `added` is reused to hold the
     // excess each end takes back into its film.
-    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+    const std::vector<double>& film_start = step.film_start;
+    for (const std::uint32_t p : step.touched_pairs()) {
         ContactHistory& h = history[p];
-        BridgeOffer* end = updates[p].end;
+        BridgeOffer* end = step.touch(p, h).end;
         if (events[p] == BridgeEvent::rupture) {
             h.share_first = h.share_second = 0.0;
             h.wet = false;
@@ -92,10 +133,6 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
             h.share_second = wet ? end[1].share : 0.0;
             h.wet = wet;
             h.formed_dry = !wet;
-            end[0].added = end[1].added = 0.0;
-            continue;
-        }
-        if (!end[0].changed && !end[1].changed) {
             end[0].added = end[1].added = 0.0;
             continue;
         }
@@ -114,9 +151,10 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
         end[1].added = excess_second;
     }
     // Excess back to the owned films, partners in id order.
-    for (std::size_t i = 0; i < s.num_owned(); ++i)
+    for (const std::uint32_t i : owned_ends(s, list, step.touched_pairs()))
         for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e) {
-            const double excess = updates[e->pair].end[e->is_first ? 0 : 1].added;
+            if (!step.touched(e->pair)) continue;
+            const double excess = step[e->pair].end[e->is_first ? 0 : 1].added;
             if (excess > 0.0) s.film[i] += excess;
         }
 }

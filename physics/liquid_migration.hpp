@@ -41,17 +41,37 @@ struct BridgeUpdate {
     BridgeOffer end[2];
 };
 
-/// Phase A. film_start: films of all particles (owned and ghost) at the start of the phase.
-/// \post updates[p].end[k] filled for the owned ends; owned films debited / credited.
+/// The scratch of one event phase. Only pairs with an event, or whose bridge receives liquid,
+/// are touched, so the phase costs O(events), not O(pairs).
+class LiquidStep {
+public:
+    /// Starts a step over `n_pairs` pairs; forgets what the last one touched.
+    void begin(std::size_t n_pairs);
+    /// The pair's update, initialised from its history on the first touch of the step.
+    BridgeUpdate& touch(std::uint32_t p, const ContactHistory& h);
+    [[nodiscard]] bool touched(std::uint32_t p) const noexcept { return stamp_[p] == now_; }
+    [[nodiscard]] const BridgeUpdate& operator[](std::uint32_t p) const noexcept { return updates_[p]; }
+    [[nodiscard]] const std::vector<std::uint32_t>& touched_pairs() const noexcept { return touched_; }
+
+    std::vector<double> film_start;  ///< films of all particles (owned and ghost) at the phase start
+
+private:
+    std::vector<BridgeUpdate> updates_;
+    std::vector<std::uint32_t> stamp_;
+    std::vector<std::uint32_t> touched_;
+    std::uint32_t now_ = 0;
+};
+
+/// Phase A. \pre step.begin() called and step.film_start holds the films of this step's start.
+/// \post the owned ends of the touched pairs hold their offers; owned films debited / credited.
 void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
                                const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
-                               const std::vector<double>& film_start, std::vector<BridgeUpdate>& updates);
+                               LiquidStep& step);
 
-/// Phase C. \pre the ghost ends of updates hold their owners' offers (phase B).
+/// Phase C. \pre the ghost ends of touched pairs hold their owners' offers (phase B).
 /// \post history shares and flags final; owned films hold their returned excess.
 void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                     const LiquidBridgeParams& params, const std::vector<double>& film_start,
-                     std::vector<ContactHistory>& history, std::vector<BridgeUpdate>& updates);
+                     const LiquidBridgeParams& params, std::vector<ContactHistory>& history, LiquidStep& step);
 
 /// Sums over owned particles: films, own shares of bridges (wall bridges included), and the
 /// count of particle-particle bridges whose lower-gid particle is owned (each once over all ranks).

@@ -60,7 +60,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         ContactHistory& h = history[p];
         PairResult& out = results[p];
         if (dist2 >= reach * reach && !h.wet) {
-            open_contact(h);
+            if (h.touching || h.formed_dry) open_contact(h);
             out.active = false;
             continue;
         }
@@ -82,7 +82,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         }
         if (liquid != nullptr && h.wet) {
             const double dist = std::sqrt(dist2), separation = dist - reach, volume = h.bridge_volume();
-            if (separation > rupture_distance(*liquid, volume)) {
+            if (bridge_ruptures(*liquid, volume, separation)) {
                 events[p] = BridgeEvent::rupture;
             } else {
                 const double R = bridge_radius(s.radius[i], s.radius[j]);

@@ -13,7 +13,7 @@ void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls, const 
             if (!c.touching) h.formed_dry = false;
             if (h.wet) {
                 const double volume = h.share_first, gap = -c.overlap;
-                if (gap > rupture_distance(params.bridge, volume)) {
+                if (bridge_ruptures(params.bridge, volume, gap)) {
                     s.film[i] += volume;
                     h.share_first = 0.0;
                     h.wet = false;

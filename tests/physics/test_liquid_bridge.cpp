@@ -57,3 +57,16 @@ TEST_CASE("The largest bridge volume is beta R^3 unless an absolute value is giv
     CHECK_THAT(bridge_max_volume(make_liquid_bridge_params(0.02, 0.0, 0.6, 0.0, 0.0, 0.5), r), WithinRel(0.6 * r * r * r, 1e-15));
     CHECK(bridge_max_volume(make_liquid_bridge_params(0.02, 0.0, 0.6, 2e-10, 0.0, 0.5), r) == 2e-10);
 }
+
+TEST_CASE("The rupture test without a cube root agrees with S > S_c on both sides of S_c", "[physics][liquid]")
+{
+    for (double degrees : {0.0, 20.0, 40.0}) {
+        const auto p = make_liquid_bridge_params(0.02, degrees * k_pi / 180.0, 0.6, 0.0, 0.0, 0.5);
+        for (double volume : {1e-12, 3e-10, 1.2e-9}) {
+            const double s_c = rupture_distance(p, volume);
+            CHECK_FALSE(bridge_ruptures(p, volume, s_c * (1.0 - 1e-9)));
+            CHECK(bridge_ruptures(p, volume, s_c * (1.0 + 1e-9)));
+            CHECK_FALSE(bridge_ruptures(p, volume, -1e-6));  // touching never ruptures
+        }
+    }
+}
