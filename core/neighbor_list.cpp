@@ -4,7 +4,8 @@
 
 namespace wetdem {
 
-void NeighborList::build(const ParticleStore& store, const CellGrid& grid, double margin)
+void NeighborList::build(const ParticleStore& store, const CellGrid& grid, double margin,
+                         const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra)
 {
     const std::size_t n = store.size(), n_owned = store.num_owned();
     const int n_cells = grid.num_cells();
@@ -40,6 +41,16 @@ void NeighborList::build(const ParticleStore& store, const CellGrid& grid, doubl
                 second.push_back(static_cast<std::uint32_t>(i_first ? j : i));
             }
         }
+    }
+
+    for (const auto& [i, j] : extra) {
+        const double reach = store.radius[i] + store.radius[j] + margin;
+        const bool listed = grid.minimum_image(store.x[i] - store.x[j]).squaredNorm() < reach * reach &&
+                            (i < n_owned || j < n_owned);
+        if (listed || (i >= n_owned && j >= n_owned)) continue;
+        const bool i_first = store.gid[i] < store.gid[j];
+        first.push_back(i_first ? i : j);
+        second.push_back(i_first ? j : i);
     }
 
     // Incidence of owned particles, sorted by partner gid.

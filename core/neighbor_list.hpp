@@ -12,6 +12,7 @@
 #include "core/particle_store.hpp"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace wetdem {
@@ -23,8 +24,12 @@ struct Incidence {
 
 class NeighborList {
 public:
-    /// Rebuilds from scratch. \pre store holds owned particles and ghosts, all inside `grid`.
-    void build(const ParticleStore& store, const CellGrid& grid, double margin);
+    /// Rebuilds from scratch. `extra` are pairs of local indices (at least one owned) listed
+    /// whatever their distance, e.g. liquid bridges that reach beyond the margin; a pair the
+    /// distance test lists already is not listed twice.
+    /// \pre store holds owned particles and ghosts, all inside `grid`.
+    void build(const ParticleStore& store, const CellGrid& grid, double margin,
+               const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra = {});
 
     [[nodiscard]] std::size_t num_pairs() const noexcept { return first.size(); }
 
