@@ -1,0 +1,93 @@
+#include "physics/angle_of_repose.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wetdem::physics {
+
+CrossSection CrossSection::for_drum(double drum_radius, double drum_width, double bin)
+{
+    CrossSection c;
+    c.nx = c.nz = std::max(1, static_cast<int>(std::ceil(2.0 * drum_radius / bin)));
+    c.bin = 2.0 * drum_radius / c.nx;
+    c.x_lo = c.z_lo = -drum_radius;
+    c.depth = drum_width;
+    return c;
+}
+
+std::vector<std::int64_t> bin_solid_volume(const ParticleStore& s, const CrossSection& c)
+{
+    constexpr double pi = 3.14159265358979323846;
+    std::vector<std::int64_t> volume(static_cast<std::size_t>(c.num_bins()), 0);
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+        const int ix = static_cast<int>(std::floor((s.x[i].x() - c.x_lo) / c.bin));
+        const int iz = static_cast<int>(std::floor((s.x[i].z() - c.z_lo) / c.bin));
+        if (ix < 0 || ix >= c.nx || iz < 0 || iz >= c.nz) continue;
+        const double r = s.radius[i];
+        volume[static_cast<std::size_t>(iz) * c.nx + ix] += std::llround(4.0 / 3.0 * pi * r * r * r / k_volume_quantum);
+    }
+    return volume;
+}
+
+std::vector<double> solid_fraction(const std::vector<std::int64_t>& volume, const CrossSection& c)
+{
+    std::vector<double> phi(volume.size());
+    const double bin_volume = c.bin * c.bin * c.depth;
+    for (std::size_t b = 0; b < volume.size(); ++b) phi[b] = static_cast<double>(volume[b]) * k_volume_quantum / bin_volume;
+    return phi;
+}
+
+SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& c)
+{
+    auto at = [&](int ix, int iz) { return phi[static_cast<std::size_t>(iz) * c.nx + ix]; };
+    // bulk solid fraction: median over columns of their densest bin
+    std::vector<double> column_max;
+    for (int ix = 0; ix < c.nx; ++ix) {
+        double m = 0.0;
+        for (int iz = 0; iz < c.nz; ++iz) m = std::max(m, at(ix, iz));
+        if (m > 0.0) column_max.push_back(m);
+    }
+    SurfaceFit fit;
+    if (column_max.size() < 3) return fit;
+    std::nth_element(column_max.begin(), column_max.begin() + column_max.size() / 2, column_max.end());
+    const double threshold = 0.5 * column_max[column_max.size() / 2];
+
+    // surface height per column, scanning down from the top
+    std::vector<double> xs, zs;
+    for (int ix = 0; ix < c.nx; ++ix) {
+        for (int iz = c.nz - 1; iz >= 0; --iz) {
+            if (at(ix, iz) < threshold) continue;
+            const double z_here = c.z_lo + (iz + 0.5) * c.bin;
+            double z = z_here;
+            if (iz + 1 < c.nz) {  // interpolate phi between this bin and the one above
+                const double above = at(ix, iz + 1), here = at(ix, iz);
+                z = z_here + c.bin * (here - threshold) / (here - above);
+            }
+            xs.push_back(c.x_lo + (ix + 0.5) * c.bin);
+            zs.push_back(z);
+            break;
+        }
+    }
+    if (xs.size() < 3) return fit;
+    // the central half of the surface's extent
+    const double x_min = xs.front(), x_max = xs.back();
+    const double lo = x_min + 0.25 * (x_max - x_min), hi = x_max - 0.25 * (x_max - x_min);
+    double n = 0.0, sx = 0.0, sz = 0.0, sxx = 0.0, sxz = 0.0;
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+        if (xs[k] < lo || xs[k] > hi) continue;
+        n += 1.0;
+        sx += xs[k];
+        sz += zs[k];
+        sxx += xs[k] * xs[k];
+        sxz += xs[k] * zs[k];
+    }
+    const double denominator = n * sxx - sx * sx;
+    if (n < 3.0 || !(denominator > 0.0)) return fit;
+    fit.slope = (n * sxz - sx * sz) / denominator;
+    fit.angle_deg = std::atan(std::abs(fit.slope)) * 180.0 / 3.14159265358979323846;
+    fit.points = static_cast<int>(n);
+    fit.valid = true;
+    return fit;
+}
+
+}  // namespace wetdem::physics
