@@ -2,20 +2,26 @@
 
 #include "drivers/simulation.hpp"
 #include "io/case_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/command_line.hpp"
 #include "io/errors.hpp"
 #include "io/final_csv.hpp"
+#include "io/hdf5_series.hpp"
 #include "io/output_dir.hpp"
 #include "io/progress.hpp"
 #include "io/series.hpp"
+#include "io/snapshot.hpp"
 #include "io/summary_json.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/partition.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <optional>
 
 namespace wetdem::drivers {
@@ -46,26 +52,116 @@ void print_profile(const Simulation& sim, double wall_seconds)
         std::printf("  %-42s %10.3f  %5.1f %%\n", k_phase_names[p], seconds[p], 100.0 * seconds[p] / wall_seconds);
 }
 
+/// Time and bytes spent on snapshots and checkpoints (for --profile).
+struct OutputCost {
+    int snapshots = 0, checkpoints = 0;
+    double snapshot_seconds = 0.0, checkpoint_seconds = 0.0;
+    std::uintmax_t snapshot_bytes = 0, checkpoint_bytes = 0;  // of the last one
+};
+
+std::uintmax_t file_size(const std::string& path)
+{
+    std::error_code ec;
+    const std::uintmax_t n = std::filesystem::file_size(path, ec);
+    return ec ? 0 : n;
+}
+
+// ---- stop on SIGTERM / SIGINT / SIGUSR1: the handler only records the signal ----
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void record_stop_signal(int signo) { g_stop_signal = signo; }
+
+constexpr int k_stop_signals[] = {SIGTERM, SIGINT, SIGUSR1};
+
+/// Installs the handler for the life of a run and puts the previous ones back afterwards. A
+/// second signal of the same kind takes its default action (SA_RESETHAND), so an impatient
+/// Ctrl-C still ends the program.
+class StopSignals {
+public:
+    StopSignals()
+    {
+        g_stop_signal = 0;
+        struct sigaction action {};
+        action.sa_handler = record_stop_signal;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESETHAND;
+        for (std::size_t k = 0; k < std::size(k_stop_signals); ++k) sigaction(k_stop_signals[k], &action, &old_[k]);
+    }
+    ~StopSignals()
+    {
+        for (std::size_t k = 0; k < std::size(k_stop_signals); ++k) sigaction(k_stop_signals[k], &old_[k], nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    struct sigaction old_[std::size(k_stop_signals)] {};
+};
+
+const char* signal_name(int signo)
+{
+    switch (signo) {
+    case SIGTERM: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGUSR1: return "SIGUSR1";
+    default: return "a signal";
+    }
+}
+
 int simulate(const io::CommandLine& cl, MPI_Comm comm)
 {
     const int rank = parallel::rank(comm);
-    if (!cl.restart.empty())
-        throw io::CaseError("--restart " + cl.restart + ": restarting from a checkpoint is not available yet");
-    io::SimulationSpec spec = io::load_case(cl.case_path, cl.overrides);
+    const bool restarting = !cl.restart.empty();
+    io::SimulationSpec spec;
+    std::optional<io::CheckpointState> checkpoint;
+    std::vector<std::string> overrides = cl.overrides;  // every --set of the run, restarts included
+    if (restarting) {
+        if (!cl.case_path.empty())
+            throw io::CaseError("--restart takes the case from the checkpoint: give no case file '" + cl.case_path +
+                                "' (change keys with --set key=value)");
+        io::prepare_output_dir(cl.out_dir);  // before reading anything: an unusable directory stops at once
+        checkpoint = io::read_checkpoint(cl.restart, comm);
+        spec = io::case_from_checkpoint(*checkpoint, cl.restart, cl.overrides);
+        overrides = checkpoint->overrides;
+        overrides.insert(overrides.end(), cl.overrides.begin(), cl.overrides.end());
+        if (spec.time.dt != checkpoint->dt)
+            throw io::CaseError("--restart " + cl.restart + ": time.dt cannot change at a restart (the checkpoint's is " +
+                                std::to_string(checkpoint->dt) + " s)");
+    } else {
+        spec = io::load_case(cl.case_path, cl.overrides);
+    }
     if (cl.end_time) {
         if (!(*cl.end_time >= 0.0)) throw io::CaseError("--end-time must be >= 0");
         spec.time.end_time = *cl.end_time;
     }
-    io::prepare_output_dir(cl.out_dir);
-    Simulation sim(spec, comm);
-
     const auto n_steps = static_cast<std::int64_t>(std::llround(spec.time.end_time / spec.time.dt));
+    if (checkpoint && n_steps < checkpoint->step)
+        throw io::CaseError("--restart " + cl.restart + ": the end time " + std::to_string(spec.time.end_time) +
+                            " s lies before the checkpoint's time " + std::to_string(checkpoint->time) +
+                            " s (give a later --end-time)");
+    if (!restarting) io::prepare_output_dir(cl.out_dir);
+    std::optional<Simulation> sim_holder;
+    if (checkpoint) sim_holder.emplace(spec, *checkpoint, comm);
+    else sim_holder.emplace(spec, comm);
+    Simulation& sim = *sim_holder;
+    checkpoint.reset();  // its particles now live in the simulation
+    const std::int64_t start_step = sim.step();
+
     const auto output_every = std::max<std::int64_t>(1, std::llround(spec.time.output_interval / spec.time.dt));
     const std::int64_t audit_every = std::max<std::int64_t>(1, spec.parallel.audit_interval);
-    io::SeriesWriter series(comm, cl.out_dir + "/series.csv",
-                            {"time", "kinetic_energy", "particles", "contacts", "steps_per_second", "imbalance",
-                             "wall_angle_deg", "rebuilds", "total_liquid", "film_volume", "bridge_volume", "bridges",
-                             "mean_bridge_volume", "bridges_per_particle", "liquid_drift"});
+    const double snapshot_interval = spec.output.snapshot_interval < 0.0 ? spec.time.output_interval : spec.output.snapshot_interval;
+    const std::int64_t snapshot_every =
+        snapshot_interval > 0.0 ? std::max<std::int64_t>(1, std::llround(snapshot_interval / spec.time.dt)) : 0;
+    const std::int64_t checkpoint_every = spec.output.checkpoint_interval;
+    const auto csv_mode = restarting ? io::SeriesWriter::Mode::Append : io::SeriesWriter::Mode::Truncate;
+    const std::vector<std::string> series_columns{
+        "time", "kinetic_energy", "particles", "contacts", "steps_per_second", "imbalance", "wall_angle_deg", "rebuilds",
+        "total_liquid", "film_volume", "bridge_volume", "bridges", "mean_bridge_volume", "bridges_per_particle", "liquid_drift"};
+    io::SeriesWriter series(comm, cl.out_dir + "/series.csv", series_columns, csv_mode);
+    const std::string series_h5 = cl.out_dir + "/series.h5";
+    const double resume_time = sim.time();
+    io::Hdf5Table series_table(comm, series_h5, "series", series_columns,
+                               restarting ? io::Hdf5Table::Mode::Resume : io::Hdf5Table::Mode::NewFile, resume_time);
     std::vector<std::string> histogram_columns{"time"};
     for (int b = 0; b < k_histogram_bins; ++b) {
         char name[48];
@@ -73,10 +169,41 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         histogram_columns.emplace_back(name);
     }
     std::optional<io::SeriesWriter> histogram;
-    if (sim.wet()) histogram.emplace(comm, cl.out_dir + "/bridge_volume_histogram.csv", histogram_columns);
+    std::optional<io::Hdf5Table> histogram_table;
+    if (sim.wet()) {
+        histogram.emplace(comm, cl.out_dir + "/bridge_volume_histogram.csv", histogram_columns, csv_mode);
+        histogram_table.emplace(comm, series_h5, "bridge_volume_histogram", histogram_columns,
+                                restarting ? io::Hdf5Table::Mode::Resume : io::Hdf5Table::Mode::AddTable, resume_time);
+    }
+    io::SnapshotSeries snapshots(comm, cl.out_dir, restarting ? start_step : -1);
+    io::CheckpointSeries checkpoints(comm, cl.out_dir, 2, restarting ? start_step : -1);
     io::ProgressLine progress(rank, spec.output.progress_interval, std::cout);
     const double n_particles = static_cast<double>(sim.particles().num_owned());
     const double total_particles = parallel::allreduce(n_particles, parallel::Op::Sum, comm);
+
+    OutputCost cost;
+    auto write_snapshot = [&]() {
+        const double t0 = wall_clock();
+        io::SnapshotInfo info{sim.step(), sim.time(), spec.time.dt, sim.wall_angle(), spec.case_text};
+        const std::int64_t index = sim.step() / snapshot_every;
+        snapshots.write(index, sim.snapshot_particles(), sim.snapshot_contacts(), info);
+        cost.snapshot_seconds += wall_clock() - t0;
+        ++cost.snapshots;
+        if (rank == 0) cost.snapshot_bytes = file_size(cl.out_dir + "/" + io::SnapshotSeries::file_name(index));
+    };
+    std::int64_t last_checkpoint_step = -1;
+    std::string last_checkpoint;
+    auto write_checkpoint = [&]() {
+        if (last_checkpoint_step == sim.step()) return;
+        const double t0 = wall_clock();
+        io::CheckpointState state = sim.checkpoint_state();
+        state.overrides = overrides;
+        last_checkpoint = checkpoints.write(state);
+        last_checkpoint_step = sim.step();
+        cost.checkpoint_seconds += wall_clock() - t0;
+        ++cost.checkpoints;
+        if (rank == 0) cost.checkpoint_bytes = file_size(last_checkpoint);
+    };
 
     double drift = 0.0;
     auto write_row = [&](double steps_per_second) {
@@ -84,23 +211,32 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         const physics::LiquidTally liquid = sim.total_liquid();
         drift = sim.liquid_drift();
         const double bridges = static_cast<double>(liquid.bridge_count);
-        series.write_row({sim.time(), sim.total_kinetic_energy(), total_particles,
-                          static_cast<double>(sim.total_contacts()), steps_per_second, imbalance,
-                          sim.wall_angle() * 180.0 / 3.14159265358979323846, static_cast<double>(sim.rebuilds()),
-                          liquid.total(), liquid.film, liquid.bridges, bridges,
-                          bridges > 0 ? liquid.bridges / bridges : 0.0, 2.0 * bridges / total_particles, drift});
+        const std::vector<double> row{sim.time(), sim.total_kinetic_energy(), total_particles,
+                                      static_cast<double>(sim.total_contacts()), steps_per_second, imbalance,
+                                      sim.wall_angle() * 180.0 / 3.14159265358979323846, static_cast<double>(sim.rebuilds()),
+                                      liquid.total(), liquid.film, liquid.bridges, bridges,
+                                      bridges > 0 ? liquid.bridges / bridges : 0.0, 2.0 * bridges / total_particles, drift};
+        series.write_row(row);
+        series_table.write_row(row);
         if (histogram) {
-            std::vector<double> row{sim.time()};
-            for (const std::int64_t n : sim.bridge_volume_histogram(k_histogram_bins)) row.push_back(static_cast<double>(n));
-            histogram->write_row(row);
+            std::vector<double> hrow{sim.time()};
+            for (const std::int64_t n : sim.bridge_volume_histogram(k_histogram_bins)) hrow.push_back(static_cast<double>(n));
+            histogram->write_row(hrow);
+            histogram_table->write_row(hrow);
         }
         return imbalance;
     };
-    write_row(0.0);
+    if (!restarting) {  // a restart's first row and snapshot were written by the run it resumes
+        write_row(0.0);
+        if (snapshot_every > 0) write_snapshot();
+    }
+    StopSignals stop_signals;
+    sim.watch_stop_flag(&g_stop_signal);
     const double start = wall_clock();
     double last_row_wall = start;
-    std::int64_t last_row_step = 0;
+    std::int64_t last_row_step = sim.step();
     double imbalance = 1.0;
+    int stopped_by = 0;
     while (sim.step() < n_steps) {
         sim.advance();
         if (sim.step() % audit_every == 0 || sim.step() == n_steps) {
@@ -114,14 +250,31 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
             last_row_wall = now;
             last_row_step = sim.step();
         }
+        if (snapshot_every > 0 && sim.step() % snapshot_every == 0) write_snapshot();
+        if (checkpoint_every > 0 && sim.step() % checkpoint_every == 0 && sim.step() != n_steps) write_checkpoint();
         progress.update({sim.time(), static_cast<double>(n_steps) * spec.time.dt, sim.step(), imbalance, drift});
         sim.timer().mark(Phase::Output);
+        if (sim.stop_signal() != 0) {  // the same step on every rank: it came with the rebuild test
+            stopped_by = sim.stop_signal();
+            break;
+        }
     }
     const double wall_seconds = wall_clock() - start;
+    sim.watch_stop_flag(nullptr);
+    write_checkpoint();  // at the end, or where a signal stopped the run
+    if (stopped_by != 0) {
+        if (rank == 0)
+            std::fprintf(stderr,
+                         "wetdem: stopped by %s at step %lld (t = %.9g s); checkpoint %s; resume with: wetdem --restart %s\n",
+                         signal_name(stopped_by), static_cast<long long>(sim.step()), sim.time(), last_checkpoint.c_str(),
+                         last_checkpoint.c_str());
+        return 128 + stopped_by;
+    }
 
     io::write_final_csv(sim.particles(), comm, cl.out_dir + "/final.csv");
     const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
-    const double pss = total_particles * static_cast<double>(sim.step()) / std::max(wall_seconds, 1e-9);
+    const double steps_run = static_cast<double>(sim.step() - start_step);
+    const double pss = total_particles * steps_run / std::max(wall_seconds, 1e-9);
     const physics::LiquidTally liquid = sim.total_liquid();
     const std::vector<io::SummaryEntry> summary{
         {"scenario", spec.scenario == io::Scenario::Drum ? "drum" : "box"},
@@ -152,9 +305,18 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     io::write_summary_json(comm, cl.out_dir + "/summary.json", summary);
     if (rank == 0)
         std::printf("wetdem: %lld steps of %lld particles on %d ranks in %.2f s: %.3e particle-steps/s; output in %s\n",
-                    static_cast<long long>(sim.step()), static_cast<long long>(total_particles), parallel::size(comm),
-                    wall_seconds, pss, cl.out_dir.c_str());
-    if (cl.profile) print_profile(sim, wall_seconds);
+                    static_cast<long long>(sim.step() - start_step), static_cast<long long>(total_particles),
+                    parallel::size(comm), wall_seconds, pss, cl.out_dir.c_str());
+    if (cl.profile) {
+        print_profile(sim, wall_seconds);
+        if (rank == 0) {
+            std::printf("  snapshots:   %d written, %.3f s in all, %.4f s and %.3f MB each (last)\n", cost.snapshots,
+                        cost.snapshot_seconds, cost.snapshots ? cost.snapshot_seconds / cost.snapshots : 0.0,
+                        static_cast<double>(cost.snapshot_bytes) / 1e6);
+            std::printf("  checkpoints: %d written, %.3f s in all, %.3f MB (last)\n", cost.checkpoints, cost.checkpoint_seconds,
+                        static_cast<double>(cost.checkpoint_bytes) / 1e6);
+        }
+    }
     return 0;
 }
 

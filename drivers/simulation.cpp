@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -31,25 +32,31 @@ Simulation::Simulation(const io::SimulationSpec& spec, MPI_Comm comm) : Simulati
 Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm)
     : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), walls_(make_walls(spec))
 {
+    set_up_liquid();
+    initialise(particles);
+}
+
+Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState& state, MPI_Comm comm)
+    : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), walls_(make_walls(spec))
+{
+    set_up_liquid();
+    restore(state);
+}
+
+void Simulation::set_up_liquid()
+{
+    const io::SimulationSpec& spec = spec_;
     if (spec.liquid.enabled)
         liquid_ = physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
                                                      spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
                                                      spec.liquid.distribution_coefficient);
     if (liquid_ && spec.liquid.wall_bridges)
         wall_bridges_ = physics::WallBridgeParams{*liquid_, spec.liquid.wall_beta, spec.liquid.wall_v_max};
-    initialise(particles);
 }
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
 {
-    const Domain domain = make_domain(spec_);
-    const double r_max = std::max(max_radius(particles), spec_.particle.radius);
-    // A bridge reaches at most the rupture distance of the largest bridge: with it in the list
-    // margin, a bridged pair never leaves the list before it ruptures.
-    margin_ = spec_.neighbor.skin;
-    if (liquid_)
-        margin_ += physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)));
-    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_, domain.periodic);
+    set_up_grid(std::max(max_radius(particles), spec_.particle.radius));
 
     // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
     // over ranks is the full per-cell count.
@@ -73,12 +80,27 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     compute_forces();
 }
 
-double Simulation::max_displacement_squared() const
+void Simulation::set_up_grid(double r_max)
+{
+    const Domain domain = make_domain(spec_);
+    // A bridge reaches at most the rupture distance of the largest bridge: with it in the list
+    // margin, a bridged pair never leaves the list before it ruptures.
+    margin_ = spec_.neighbor.skin;
+    if (liquid_)
+        margin_ += physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)));
+    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_, domain.periodic);
+}
+
+double Simulation::max_displacement_squared()
 {
     double d2 = 0.0;
     for (std::size_t i = 0; i < store_.num_owned(); ++i)
         d2 = std::max(d2, grid_.minimum_image(store_.x[i] - x_at_build_[i]).squaredNorm());
-    return parallel::allreduce(d2, parallel::Op::Max, comm_);
+    // the watched stop flag rides along as a second element: one collective per step either way
+    double both[2] = {d2, stop_flag_ != nullptr ? static_cast<double>(*stop_flag_) : 0.0};
+    parallel::check_mpi(MPI_Allreduce(MPI_IN_PLACE, both, 2, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce");
+    stop_signal_ = static_cast<int>(both[1]);
+    return both[0];
 }
 
 void Simulation::advance()
@@ -94,7 +116,8 @@ void Simulation::advance()
     const double half_skin = 0.5 * spec_.neighbor.skin;
     const bool forced = rebalance_requested_ ||
                         (spec_.parallel.force_rebalance_step >= 0 && step_ == spec_.parallel.force_rebalance_step);
-    if (forced || max_displacement_squared() > half_skin * half_skin) {
+    const double moved2 = max_displacement_squared();  // every step: it also carries the stop flag
+    if (forced || moved2 > half_skin * half_skin) {
         rebalance_requested_ = false;
         imbalance_ = parallel::load_imbalance(store_.num_owned(), comm_);
         rebuild(forced || imbalance_ > spec_.parallel.rebalance_threshold);
@@ -170,7 +193,11 @@ void Simulation::rebuild(bool repartition)
     };
     store_.clear_ghosts();
     migrations_ += static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    arrange_after_migration();
+}
 
+void Simulation::arrange_after_migration()
+{
     // 4. owned particles in cell order (neighbours close in memory), then ghosts, then the list
     std::vector<std::size_t> order(store_.num_owned());
     std::iota(order.begin(), order.end(), 0);
@@ -349,6 +376,190 @@ std::vector<std::pair<PairKey, ContactHistory>> Simulation::live_contacts() cons
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
         if (pair_history_[p].touching && !store_.is_ghost(list_.first[p]))
             out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, pair_history_[p]});
+    return out;
+}
+
+}  // namespace wetdem::drivers
+
+// ---------------------------------------------------------------------------------------------
+// checkpoint and snapshot support
+// ---------------------------------------------------------------------------------------------
+
+namespace wetdem::drivers {
+
+void Simulation::restore(const io::CheckpointState& state)
+{
+    const io::CheckpointParticles& in = state.particles;
+    const int me = parallel::rank(comm_), n_ranks = parallel::size(comm_);
+    const std::size_t n = in.size();
+
+    // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
+    double r_local = 0.0;
+    for (const double r : in.radius) r_local = std::max(r_local, r);
+    set_up_grid(std::max(parallel::allreduce(r_local, parallel::Op::Max, comm_), spec_.particle.radius));
+    std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
+    for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x[i])];
+    cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
+
+    // 2. this rank's slab as owned particles, with the forces of the last step
+    for (std::size_t i = 0; i < n; ++i) {
+        store_.add_owned(in.gid[i], in.x[i], in.v[i], in.omega[i], in.radius[i], in.mass[i], in.inertia[i], in.film[i]);
+        store_.wall_history[i] = in.wall_history[i];
+        store_.force[i] = in.force[i];
+        store_.torque[i] = in.torque[i];
+    }
+
+    // 3. every contact to the rank(s) whose slab holds one of its particles. The slabs are
+    //    consecutive runs of the id order: the first id of each slab locates a particle.
+    std::vector<unsigned long long> first_id(static_cast<std::size_t>(n_ranks), 0);
+    first_id[static_cast<std::size_t>(me)] = n > 0 ? in.gid.front() : ~0ULL;
+    parallel::allreduce(first_id, parallel::Op::Max, comm_);  // each slot is set by one rank only
+    std::vector<std::pair<GlobalId, int>> starts;            // (first id, rank) of the non-empty slabs
+    for (int r = 0; r < n_ranks; ++r)
+        if (first_id[static_cast<std::size_t>(r)] != ~0ULL) starts.emplace_back(first_id[static_cast<std::size_t>(r)], r);
+    auto holder = [&starts](GlobalId id) {
+        const auto it = std::upper_bound(starts.begin(), starts.end(), std::make_pair(id, std::numeric_limits<int>::max()));
+        return it == starts.begin() ? starts.front().second : std::prev(it)->second;
+    };
+    using Entry = std::pair<PairKey, ContactHistory>;
+    auto append_entry = [](std::vector<std::byte>& buf, const Entry& entry) {
+        const std::size_t at = buf.size();
+        buf.resize(at + sizeof(Entry));
+        std::memcpy(buf.data() + at, &entry, sizeof(Entry));
+    };
+    std::vector<std::vector<std::byte>> send(static_cast<std::size_t>(n_ranks));
+    for (const io::ContactRecord& c : state.contacts) {
+        const Entry entry{{c.first, c.second}, c.history};
+        const int a = holder(c.first), b = holder(c.second);
+        append_entry(send[static_cast<std::size_t>(a)], entry);
+        if (b != a) append_entry(send[static_cast<std::size_t>(b)], entry);
+    }
+    const auto received = parallel::exchange_bytes(send, comm_);
+    std::vector<std::vector<Entry>> attached(n);  // per slab particle, its contacts
+    auto slab_index = [&in](GlobalId id) -> long {
+        const auto it = std::lower_bound(in.gid.begin(), in.gid.end(), id);
+        return it != in.gid.end() && *it == id ? static_cast<long>(it - in.gid.begin()) : -1;
+    };
+    for (const auto& buf : received)
+        for (std::size_t at = 0; at + sizeof(Entry) <= buf.size(); at += sizeof(Entry)) {
+            Entry entry;
+            std::memcpy(static_cast<void*>(&entry), buf.data() + at, sizeof(Entry));
+            for (const GlobalId end : {entry.first.first, entry.first.second})
+                if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(entry);
+        }
+
+    // 4. every particle to the owner of its cell, carrying force, torque, the position at the
+    //    last list build and its contacts; then the second half of a rebuild
+    saved_history_.clear();
+    std::unordered_map<GlobalId, Vec3> built_at;
+    std::vector<int> dest(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        dest[i] = cell_owner_[grid_.cell_of(in.x[i])];
+        if (dest[i] != me) continue;
+        built_at[in.gid[i]] = in.x_at_build[i];
+        for (const Entry& e : attached[i]) saved_history_[e.first] = e.second;
+    }
+    auto pack = [&](std::size_t i, std::vector<std::byte>& buf) {
+        const Vec3 head[3] = {in.force[i], in.torque[i], in.x_at_build[i]};
+        buf.resize(sizeof head);
+        std::memcpy(buf.data(), static_cast<const void*>(head), sizeof head);
+        for (const Entry& e : attached[i]) append_entry(buf, e);
+    };
+    auto unpack = [&](std::size_t i, const std::byte* data, std::size_t bytes) {
+        Vec3 head[3];
+        std::memcpy(static_cast<void*>(head), data, sizeof head);
+        store_.force[i] = head[0];
+        store_.torque[i] = head[1];
+        built_at[store_.gid[i]] = head[2];
+        for (std::size_t at = sizeof head; at + sizeof(Entry) <= bytes; at += sizeof(Entry)) {
+            Entry entry;
+            std::memcpy(static_cast<void*>(&entry), data + at, sizeof(Entry));
+            saved_history_[entry.first] = entry.second;
+        }
+    };
+    ++rebuilds_;
+    migrations_ += static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    arrange_after_migration();
+    // rebuild again when the uninterrupted run would have: displacements since ITS last build
+    for (std::size_t i = 0; i < store_.num_owned(); ++i) x_at_build_[i] = built_at.at(store_.gid[i]);
+
+    step_ = state.step;
+    liquid_initial_ = state.liquid_initial;
+    census_ = parallel::take_census(store_, comm_);
+}
+
+io::CheckpointState Simulation::checkpoint_state() const
+{
+    io::CheckpointState out;
+    out.step = step_;
+    out.time = time();
+    out.dt = dt_;
+    out.liquid_initial = liquid_initial_;
+    out.wall_angle = wall_angle();
+    out.wall_angular_velocity = drum_angular_velocity(time());
+    out.case_text = spec_.case_text;
+    out.case_dir = spec_.case_dir;
+    const std::size_t n = store_.num_owned();
+    io::CheckpointParticles& p = out.particles;
+    p.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        p.gid[i] = store_.gid[i];
+        p.x[i] = store_.x[i];
+        p.v[i] = store_.v[i];
+        p.omega[i] = store_.omega[i];
+        p.force[i] = store_.force[i];
+        p.torque[i] = store_.torque[i];
+        p.x_at_build[i] = x_at_build_[i];
+        p.radius[i] = store_.radius[i];
+        p.mass[i] = store_.mass[i];
+        p.inertia[i] = store_.inertia[i];
+        p.film[i] = store_.film[i];
+        p.wall_history[i] = store_.wall_history[i];
+    }
+    for (std::size_t k = 0; k < list_.num_pairs(); ++k)
+        if (pair_history_[k].alive() && !store_.is_ghost(list_.first[k]))
+            out.contacts.push_back({store_.gid[list_.first[k]], store_.gid[list_.second[k]], pair_history_[k]});
+    return out;
+}
+
+std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
+{
+    const std::vector<double> liquid = liquid_per_particle();
+    std::vector<io::SnapshotParticle> out(store_.num_owned());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        io::SnapshotParticle& r = out[i];
+        r.id = store_.gid[i];
+        for (int c = 0; c < 3; ++c) {
+            r.position[c] = store_.x[i][c];
+            r.velocity[c] = store_.v[i][c];
+            r.angular_velocity[c] = store_.omega[i][c];
+            r.force[c] = store_.force[i][c];
+        }
+        r.radius = store_.radius[i];
+        r.film = store_.film[i];
+        r.liquid = liquid[i];
+    }
+    return out;
+}
+
+std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
+{
+    const bool have_forces = pair_results_.size() == list_.num_pairs();  // not before the first step of a restart
+    std::vector<io::SnapshotContact> out;
+    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+        const ContactHistory& h = pair_history_[p];
+        const std::uint32_t i = list_.first[p], j = list_.second[p];
+        if (!h.alive() || store_.is_ghost(i)) continue;
+        const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);
+        const double dist = d.norm();
+        io::SnapshotContact c;
+        c.first = store_.gid[i];
+        c.second = store_.gid[j];
+        c.overlap = store_.radius[i] + store_.radius[j] - dist;
+        c.normal_force = have_forces && pair_results_[p].active && dist > 0.0 ? pair_results_[p].force_on_first.dot(d) / dist : 0.0;
+        c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
+        out.push_back(c);
+    }
     return out;
 }
 

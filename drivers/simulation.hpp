@@ -12,7 +12,9 @@
 #include "core/phase_timer.hpp"
 #include "drivers/contact_model.hpp"
 #include "io/case_spec.hpp"
+#include "io/checkpoint.hpp"
 #include "io/csv_particles.hpp"
+#include "io/snapshot.hpp"
 #include "parallel/audit.hpp"
 #include "parallel/halo.hpp"
 #include "physics/liquid_migration.hpp"
@@ -22,6 +24,7 @@
 
 #include <mpi.h>
 
+#include <csignal>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -48,8 +51,21 @@ public:
     /// As above, from an explicit particle list (tests, CSV restarts).
     Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm);
 
+    /// Resumes a run from a checkpoint (io::read_checkpoint: each rank holds any slab of the
+    /// particles and of the contacts). The forces of the last step come from the checkpoint, so
+    /// the next advance() continues exactly as the run that wrote it would have, on any number of
+    /// ranks. Collective.
+    Simulation(const io::SimulationSpec& spec, const io::CheckpointState& state, MPI_Comm comm);
+
     /// One time step. Collective.
     void advance();
+
+    /// While watched, every step's collective rebuild test also takes the maximum of *flag over
+    /// the ranks (no extra collective); stop_signal() then reports it on every rank at once.
+    /// Pass nullptr to stop watching. The flag is typically set by a signal handler.
+    void watch_stop_flag(const volatile std::sig_atomic_t* flag) noexcept { stop_flag_ = flag; }
+    /// Largest watched flag value over all ranks seen by the last advance() (0: none).
+    [[nodiscard]] int stop_signal() const noexcept { return stop_signal_; }
 
     /// Re-partitions the domain at the next step, whatever the imbalance (tests, benchmarks).
     void request_rebalance() noexcept { rebalance_requested_ = true; }
@@ -104,13 +120,29 @@ public:
     /// The live contacts whose lower-gid particle this rank owns (each contact on one rank).
     [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> live_contacts() const;
 
+    /// What a checkpoint holds of this rank: owned particles (with force, torque and positions
+    /// at the last list build), every contact that is touching or bridged whose lower-gid
+    /// particle is owned (each once over the ranks), step, initial liquid, drum angle and speed.
+    /// The case fields are left to the caller.
+    [[nodiscard]] io::CheckpointState checkpoint_state() const;
+
+    /// Snapshot rows of the owned particles (liquid: liquid_per_particle()).
+    [[nodiscard]] std::vector<io::SnapshotParticle> snapshot_particles() const;
+    /// Snapshot rows of the touching or bridged pairs whose lower-gid particle is owned; the
+    /// normal force is the pair force of the last step along the centre line (> 0 repulsive).
+    [[nodiscard]] std::vector<io::SnapshotContact> snapshot_contacts() const;
+
 private:
+    void set_up_liquid();
+    void set_up_grid(double r_max);
     void initialise(const std::vector<io::ParticleRecord>& particles);
+    void restore(const io::CheckpointState& state);
     void rebuild(bool repartition);
+    void arrange_after_migration();
     void compute_forces();
     void liquid_events();
     void reconcile_bridges();
-    [[nodiscard]] double max_displacement_squared() const;
+    [[nodiscard]] double max_displacement_squared();  // also reduces the stop flag
 
     io::SimulationSpec spec_;
     MPI_Comm comm_;
@@ -138,6 +170,8 @@ private:
     PhaseTimer timer_;
     double imbalance_ = 1.0;
     bool rebalance_requested_ = false;
+    const volatile std::sig_atomic_t* stop_flag_ = nullptr;
+    int stop_signal_ = 0;
     std::int64_t rebuilds_ = 0, rebalances_ = 0, migrations_ = 0;
 };
 

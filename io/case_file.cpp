@@ -364,6 +364,8 @@ std::vector<KeyEntry> build_key_table()
         integer_key("parallel.force_rebalance_step", -1, member(&S::parallel, &ParallelSpec::force_rebalance_step)),
 
         number_key("output.progress_interval", k_non_negative, member(&S::output, &OutputSpec::progress_interval)),
+        number_key("output.snapshot_interval", k_non_negative, member(&S::output, &OutputSpec::snapshot_interval)),
+        integer_key("output.checkpoint_interval", 0, member(&S::output, &OutputSpec::checkpoint_interval)),
     };
     for (std::size_t w = 0; w < 6; ++w)
         t.push_back(vec3_key(std::string("box.wall_velocity.") + k_wall_names[w],

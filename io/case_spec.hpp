@@ -97,6 +97,12 @@ struct ParallelSpec {         // [parallel]
 
 struct OutputSpec {           // [output]
     double progress_interval = 2.0;    ///< wall-clock seconds between progress lines (`output.progress_interval`)
+    /// Simulated seconds between HDF5 snapshots (`output.snapshot_interval`); 0 = no snapshots;
+    /// not given (< 0) = time.output_interval.
+    double snapshot_interval = -1.0;
+    /// Steps between checkpoints (`output.checkpoint_interval`); 0 = only at the end (and on
+    /// SIGTERM / SIGINT / SIGUSR1).
+    std::int64_t checkpoint_interval = 0;
 };
 
 /// Upper bound on dt / t_Rayleigh (Hertz-Mindlin) and on dt / t_c (linear law); larger is refused.

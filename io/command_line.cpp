@@ -14,7 +14,8 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
     double end_time = 0.0;
 
     CLI::App app{"wetdem: discrete element simulation of wet granular matter", "wetdem"};
-    app.add_option("case", cl.case_path, "case file (TOML)")->required()->type_name("CASE.toml");
+    // required unless --restart gives a checkpoint, which holds its case (checked after parsing)
+    app.add_option("case", cl.case_path, "case file (TOML); left out with --restart")->type_name("CASE.toml");
     app.add_option("--set", cl.overrides,
                    "override a case key, e.g. --set drum.rpm=45 or --set contact.model=linear (repeatable)")
         ->type_name("KEY=VALUE")
@@ -26,7 +27,7 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
     auto* end_opt = app.add_option("--end-time", end_time, "simulated end time, s (replaces time.end_time)")
                         ->type_name("SECONDS")
                         ->check(CLI::NonNegativeNumber);
-    app.add_option("--restart", cl.restart, "resume from a checkpoint or a particle CSV file")
+    app.add_option("--restart", cl.restart, "resume from a checkpoint (checkpoint_*.h5), with the case it holds")
         ->type_name("FILE")
         ->check(CLI::ExistingFile);
     app.add_flag("--profile", cl.profile, "print a timing breakdown at the end");
@@ -35,6 +36,7 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
         app.parse(argc, argv);
         if (end_opt->count() > 0 && !(std::isfinite(end_time) && end_time >= 0.0))  // NaN passes CLI11's check
             throw CLI::ValidationError("--end-time", "must be a finite number >= 0");
+        if (cl.case_path.empty() && cl.restart.empty()) throw CLI::RequiredError("case (or --restart FILE)");
     } catch (const CLI::ParseError& e) {
         if (rank == 0) {
             exit_code = app.exit(e, std::cout, std::cerr);

@@ -1,6 +1,7 @@
 #pragma once
 // The wetdem command line:
-//   wetdem CASE.toml [--set key=value]... [--out DIR] [--end-time SECONDS] [--restart FILE] [--profile]
+//   wetdem CASE.toml [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
+//   wetdem --restart CHECKPOINT.h5 [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
 #include <optional>
 #include <string>
 #include <vector>
@@ -8,9 +9,9 @@
 namespace wetdem::io {
 
 struct CommandLine {
-    std::string case_path;                ///< the case file (positional, required)
+    std::string case_path;                ///< the case file (positional; required unless --restart)
     std::string out_dir = "out";          ///< --out: output directory
-    std::string restart;                  ///< --restart: checkpoint or particle CSV to start from ("" = none)
+    std::string restart;                  ///< --restart: checkpoint to resume from ("" = none)
     std::vector<std::string> overrides;   ///< --set key=value, in command-line order (see load_case)
     std::optional<double> end_time;       ///< --end-time: replaces time.end_time, s
     bool profile = false;                 ///< --profile: print a timing breakdown at the end

@@ -404,7 +404,7 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 62);
+    CHECK(keys.size() == 64);  // 62 + output.snapshot_interval, output.checkpoint_interval (issue #4)
     for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }

@@ -1,0 +1,548 @@
+// Checkpoint files: collective write in id order through a temporary name, validation on rank 0
+// with one shared verdict, collective read in even slabs, the case of a checkpoint, and the
+// rotation that keeps the newest checkpoints of a run (see checkpoint.hpp).
+#include "io/checkpoint.hpp"
+
+#include "io/case_file.hpp"
+#include "io/hdf5_common.hpp"
+#include "io/root_status.hpp"
+#include "io/snapshot_order.hpp"
+#include "parallel/comm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+
+#include <unistd.h>
+
+namespace wetdem::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+using h5::RowBlock;
+
+constexpr const char* k_units = "SI: m, s, kg, N, N m, kg m^2; liquid volumes m^3; angles rad";
+constexpr const char* k_random_state =
+    "none: every random number is a pure function of (init.seed, particle id, stream), see core/keyed_random.hpp";
+
+// ---- rows as plain bytes (ContactHistory holds Eigen vectors, which are not trivially copyable) ----
+
+struct PlainHistory {
+    double tangential[3];
+    double rolling[3];
+    double share_first;
+    double share_second;
+    std::uint8_t flags;
+};
+
+PlainHistory plain(const ContactHistory& h)
+{
+    PlainHistory p{};
+    for (int c = 0; c < 3; ++c) {
+        p.tangential[c] = h.tangential_spring[c];
+        p.rolling[c] = h.rolling_spring[c];
+    }
+    p.share_first = h.share_first;
+    p.share_second = h.share_second;
+    p.flags = static_cast<std::uint8_t>((h.touching ? 1 : 0) | (h.wet ? 2 : 0) | (h.formed_dry ? 4 : 0));
+    return p;
+}
+
+struct ParticleRow {
+    std::uint64_t id;
+    double x[3], v[3], omega[3], force[3], torque[3], x_at_build[3];
+    double radius, mass, inertia, film;
+    PlainHistory walls[k_max_walls];
+};
+
+struct ContactRow {
+    std::uint64_t first, second;
+    PlainHistory h;
+};
+
+void put(double* out, const Vec3& v)
+{
+    for (int c = 0; c < 3; ++c) out[c] = v[c];
+}
+
+/// Gathers field `get(row)` (n doubles per row) of all rows into one flat array.
+template <class Row, class Get>
+std::vector<double> doubles(const std::vector<Row>& rows, std::size_t n, Get get)
+{
+    std::vector<double> out(rows.size() * n);
+    for (std::size_t k = 0; k < rows.size(); ++k) std::memcpy(&out[k * n], get(rows[k]), n * sizeof(double));
+    return out;
+}
+
+/// The history members of `n_per_row` histories per row, as the datasets store them.
+struct HistoryColumns {
+    std::vector<double> tangential, rolling, share_first, share_second;
+    std::vector<std::uint8_t> flags;
+    void resize(std::size_t histories)
+    {
+        tangential.resize(3 * histories);
+        rolling.resize(3 * histories);
+        share_first.resize(histories);
+        share_second.resize(histories);
+        flags.resize(histories);
+    }
+    void set(std::size_t k, const PlainHistory& h)
+    {
+        std::memcpy(&tangential[3 * k], h.tangential, sizeof h.tangential);
+        std::memcpy(&rolling[3 * k], h.rolling, sizeof h.rolling);
+        share_first[k] = h.share_first;
+        share_second[k] = h.share_second;
+        flags[k] = h.flags;
+    }
+    [[nodiscard]] ContactHistory get(std::size_t k) const
+    {
+        ContactHistory h;
+        h.tangential_spring = Vec3(tangential[3 * k], tangential[3 * k + 1], tangential[3 * k + 2]);
+        h.rolling_spring = Vec3(rolling[3 * k], rolling[3 * k + 1], rolling[3 * k + 2]);
+        h.share_first = share_first[k];
+        h.share_second = share_second[k];
+        h.touching = (flags[k] & 1) != 0;
+        h.wet = (flags[k] & 2) != 0;
+        h.formed_dry = (flags[k] & 4) != 0;
+        return h;
+    }
+};
+
+/// Writes (or reads) the history datasets of a group; `per_row` histories per row (walls: 6).
+void write_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& shape, const HistoryColumns& c, MPI_Comm comm,
+                     h5::H5Status& status)
+{
+    std::vector<hsize_t> vec = shape;
+    vec.push_back(3);
+    h5::write_rows(g, "tangential_spring", rows, vec, c.tangential.data(), "m", comm, status);
+    h5::write_rows(g, "rolling_spring", rows, vec, c.rolling.data(), "rad", comm, status);
+    h5::write_rows(g, "share_first", rows, shape, c.share_first.data(), "m^3", comm, status);
+    h5::write_rows(g, "share_second", rows, shape, c.share_second.data(), "m^3", comm, status);
+    h5::write_rows(g, "flags", rows, shape, c.flags.data(), "bit 0 touching, bit 1 wet, bit 2 formed_dry", comm, status);
+}
+
+void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& shape, HistoryColumns& c, MPI_Comm comm,
+                    h5::H5Status& status)
+{
+    std::vector<hsize_t> vec = shape;
+    vec.push_back(3);
+    h5::read_rows(g, "tangential_spring", rows, vec, c.tangential.data(), comm, status);
+    h5::read_rows(g, "rolling_spring", rows, vec, c.rolling.data(), comm, status);
+    h5::read_rows(g, "share_first", rows, shape, c.share_first.data(), comm, status);
+    h5::read_rows(g, "share_second", rows, shape, c.share_second.data(), comm, status);
+    h5::read_rows(g, "flags", rows, shape, c.flags.data(), comm, status);
+}
+
+std::string join_lines(const std::vector<std::string>& lines)
+{
+    std::string out;
+    for (const std::string& l : lines) {
+        std::string one = l;
+        std::replace(one.begin(), one.end(), '\n', ' ');
+        out += one + "\n";
+    }
+    return out;
+}
+
+std::vector<std::string> split_lines(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::size_t from = 0;
+    while (from < text.size()) {
+        const std::size_t nl = text.find('\n', from);
+        out.push_back(text.substr(from, nl - from));
+        if (nl == std::string::npos) break;
+        from = nl + 1;
+    }
+    return out;
+}
+
+/// Names, trailing shapes of the per-particle and per-contact datasets (for validation).
+struct Expected {
+    const char* name;
+    std::vector<hsize_t> tail;
+    bool per_contact;
+};
+
+const std::vector<Expected>& expected_datasets()
+{
+    static const std::vector<Expected> list = {
+        {"particles/id", {}, false},
+        {"particles/position", {3}, false},
+        {"particles/velocity", {3}, false},
+        {"particles/angular_velocity", {3}, false},
+        {"particles/force", {3}, false},
+        {"particles/torque", {3}, false},
+        {"particles/x_at_build", {3}, false},
+        {"particles/radius", {}, false},
+        {"particles/mass", {}, false},
+        {"particles/inertia", {}, false},
+        {"particles/film", {}, false},
+        {"particles/wall_history/tangential_spring", {k_max_walls, 3}, false},
+        {"particles/wall_history/rolling_spring", {k_max_walls, 3}, false},
+        {"particles/wall_history/share_first", {k_max_walls}, false},
+        {"particles/wall_history/share_second", {k_max_walls}, false},
+        {"particles/wall_history/flags", {k_max_walls}, false},
+        {"contacts/ids", {2}, true},
+        {"contacts/tangential_spring", {3}, true},
+        {"contacts/rolling_spring", {3}, true},
+        {"contacts/share_first", {}, true},
+        {"contacts/share_second", {}, true},
+        {"contacts/flags", {}, true},
+    };
+    return list;
+}
+
+/// Rank 0's verdict on a file given to --restart: "" when it may be read.
+std::string validate(const std::string& path)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) return "no such file";
+    {
+        std::ifstream probe(path, std::ios::binary);
+        if (!probe) return "cannot be read";
+    }
+    h5::silence_errors();
+    const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
+    if (is_hdf5 <= 0) return "not an HDF5 file (expected a checkpoint_*.h5 written by wetdem)";
+    h5::H5Status status;
+    h5::Handle file = h5::open_serial_file(path, false, status);
+    if (!file.valid()) return "the HDF5 file is truncated or damaged (HDF5 cannot open it)";
+    const hid_t root = file.get();
+    const auto creator = h5::read_string_attribute(root, "creator");
+    if (!creator || *creator != "wetdem") return "an HDF5 file, but not one written by wetdem (no creator = \"wetdem\")";
+    const auto kind = h5::read_string_attribute(root, "kind");
+    if (!kind || *kind != "checkpoint") return "a wetdem " + (kind ? *kind : std::string("HDF5")) + " file, not a checkpoint";
+    const auto version = h5::read_int_attribute(root, "format_version");
+    if (!version) return "no format_version attribute";
+    if (*version != k_checkpoint_format_version)
+        return "checkpoint format version " + std::to_string(*version) + "; this wetdem reads version " +
+               std::to_string(k_checkpoint_format_version);
+    for (const char* name : {"step", "ranks"})
+        if (!h5::read_int_attribute(root, name)) return std::string("attribute '") + name + "' is missing";
+    for (const char* name : {"time", "dt", "liquid_initial", "wall_angle"})
+        if (!h5::read_double_attribute(root, name)) return std::string("attribute '") + name + "' is missing";
+    for (const char* name : {"case_text", "case_dir", "case_overrides"})
+        if (!h5::read_string_attribute(root, name)) return std::string("attribute '") + name + "' is missing";
+    const auto n = h5::read_uint_attribute(root, "particles");
+    const auto m = h5::read_uint_attribute(root, "contacts");
+    if (!n || !m) return "attribute 'particles' or 'contacts' is missing";
+    if (*n == 0) return "holds no particles";
+    for (const Expected& e : expected_datasets()) {
+        std::vector<hsize_t> want{e.per_contact ? *m : *n};
+        want.insert(want.end(), e.tail.begin(), e.tail.end());
+        const std::vector<hsize_t> shape = h5::dataset_shape(root, e.name);
+        if (shape.empty()) return std::string("dataset '") + e.name + "' is missing or unreadable";
+        if (shape != want) return std::string("dataset '") + e.name + "' has the wrong shape";
+    }
+    return "";
+}
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to)
+{
+    if (from.empty()) return text;
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+    return text;
+}
+
+}  // namespace
+
+void CheckpointParticles::resize(std::size_t n)
+{
+    gid.resize(n);
+    for (auto* v : {&x, &this->v, &omega, &force, &torque, &x_at_build}) v->resize(n, Vec3::Zero());
+    for (auto* d : {&radius, &mass, &inertia, &film}) d->resize(n, 0.0);
+    wall_history.resize(n);
+}
+
+// ---------------------------------------------------------------------------------------------
+// write
+// ---------------------------------------------------------------------------------------------
+
+void write_checkpoint(const std::string& path, const CheckpointState& state, MPI_Comm comm)
+{
+    const CheckpointParticles& s = state.particles;
+    std::vector<ParticleRow> prows(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        ParticleRow& r = prows[i];
+        r.id = s.gid[i];
+        put(r.x, s.x[i]);
+        put(r.v, s.v[i]);
+        put(r.omega, s.omega[i]);
+        put(r.force, s.force[i]);
+        put(r.torque, s.torque[i]);
+        put(r.x_at_build, s.x_at_build[i]);
+        r.radius = s.radius[i];
+        r.mass = s.mass[i];
+        r.inertia = s.inertia[i];
+        r.film = s.film[i];
+        for (int w = 0; w < k_max_walls; ++w) r.walls[w] = plain(s.wall_history[i][static_cast<std::size_t>(w)]);
+    }
+    std::vector<ContactRow> crows(state.contacts.size());
+    for (std::size_t k = 0; k < crows.size(); ++k)
+        crows[k] = {state.contacts[k].first, state.contacts[k].second, plain(state.contacts[k].history)};
+
+    RowBlock pb, cb;
+    const auto p = order_by_key(prows, [](const ParticleRow& r) { return OrderKey{r.id, 0}; }, pb, comm);
+    const auto c = order_by_key(crows, [](const ContactRow& r) { return OrderKey{r.first, r.second}; }, cb, comm);
+
+    const std::string tmp = path + ".tmp";
+    const std::string context = "checkpoint '" + path + "'";
+    h5::H5Status status;
+    h5::Handle file = h5::create_parallel_file(tmp, comm, status);
+    status.agree(comm, context);
+    const hid_t root = file.get();
+    h5::write_attribute(root, "creator", std::string("wetdem"), status);
+    h5::write_attribute(root, "kind", std::string("checkpoint"), status);
+    h5::write_attribute(root, "format_version", k_checkpoint_format_version, status);
+    h5::write_attribute(root, "step", state.step, status);
+    h5::write_attribute(root, "time", state.time, status);
+    h5::write_attribute(root, "dt", state.dt, status);
+    h5::write_attribute(root, "liquid_initial", state.liquid_initial, status);
+    h5::write_attribute(root, "wall_angle", state.wall_angle, status);
+    h5::write_attribute(root, "wall_angular_velocity",
+                        std::vector<double>{state.wall_angular_velocity[0], state.wall_angular_velocity[1],
+                                            state.wall_angular_velocity[2]},
+                        status);
+    h5::write_attribute(root, "case_text", state.case_text, status);
+    h5::write_attribute(root, "case_dir", state.case_dir, status);
+    h5::write_attribute(root, "case_overrides", join_lines(state.overrides), status);
+    h5::write_attribute(root, "particles", static_cast<std::uint64_t>(pb.total), status);
+    h5::write_attribute(root, "contacts", static_cast<std::uint64_t>(cb.total), status);
+    h5::write_attribute(root, "ranks", static_cast<std::int64_t>(parallel::size(comm)), status);
+    h5::write_attribute(root, "random_state", std::string(k_random_state), status);
+    h5::write_attribute(root, "units", std::string(k_units), status);
+    {
+        h5::Handle g = h5::create_group(root, "particles", status);
+        std::vector<std::uint64_t> ids(p.size());
+        for (std::size_t k = 0; k < p.size(); ++k) ids[k] = p[k].id;
+        h5::write_rows(g.get(), "id", pb, {}, ids.data(), "", comm, status);
+        const std::vector<hsize_t> vec{3};
+        h5::write_rows(g.get(), "position", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.x; }).data(), "m", comm, status);
+        h5::write_rows(g.get(), "velocity", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.v; }).data(), "m/s", comm,
+                       status);
+        h5::write_rows(g.get(), "angular_velocity", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.omega; }).data(),
+                       "rad/s", comm, status);
+        h5::write_rows(g.get(), "force", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.force; }).data(), "N", comm,
+                       status);
+        h5::write_rows(g.get(), "torque", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.torque; }).data(), "N m",
+                       comm, status);
+        h5::write_rows(g.get(), "x_at_build", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.x_at_build; }).data(),
+                       "m", comm, status);
+        h5::write_rows(g.get(), "radius", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.radius; }).data(), "m", comm,
+                       status);
+        h5::write_rows(g.get(), "mass", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.mass; }).data(), "kg", comm,
+                       status);
+        h5::write_rows(g.get(), "inertia", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.inertia; }).data(),
+                       "kg m^2", comm, status);
+        h5::write_rows(g.get(), "film", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.film; }).data(), "m^3", comm,
+                       status);
+        h5::Handle w = h5::create_group(g.get(), "wall_history", status);
+        HistoryColumns walls;
+        walls.resize(p.size() * k_max_walls);
+        for (std::size_t k = 0; k < p.size(); ++k)
+            for (int j = 0; j < k_max_walls; ++j) walls.set(k * k_max_walls + static_cast<std::size_t>(j), p[k].walls[j]);
+        write_histories(w.get(), pb, {k_max_walls}, walls, comm, status);
+    }
+    {
+        h5::Handle g = h5::create_group(root, "contacts", status);
+        std::vector<std::uint64_t> ids(2 * c.size());
+        HistoryColumns hist;
+        hist.resize(c.size());
+        for (std::size_t k = 0; k < c.size(); ++k) {
+            ids[2 * k] = c[k].first;
+            ids[2 * k + 1] = c[k].second;
+            hist.set(k, c[k].h);
+        }
+        h5::write_rows(g.get(), "ids", cb, {2}, ids.data(), "", comm, status);
+        write_histories(g.get(), cb, {}, hist, comm, status);
+    }
+    status.check(file.close(), "closing the file");
+    status.agree(comm, context);
+
+    std::string error;
+    if (parallel::rank(comm) == 0 && std::rename(tmp.c_str(), path.c_str()) != 0)
+        error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    broadcast_root_error(comm, error);
+}
+
+// ---------------------------------------------------------------------------------------------
+// read
+// ---------------------------------------------------------------------------------------------
+
+CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
+{
+    const std::string context = "checkpoint '" + path + "'";
+    std::string verdict = parallel::rank(comm) == 0 ? validate(path) : std::string();
+    parallel::broadcast(verdict, 0, comm);
+    if (!verdict.empty()) throw CaseError(context + ": " + verdict);
+
+    h5::H5Status status;
+    h5::Handle file = h5::open_parallel_file(path, comm, status);
+    status.agree_input(comm, context);
+    const hid_t root = file.get();
+
+    CheckpointState state;
+    state.step = h5::read_int_attribute(root, "step").value_or(0);
+    state.written_by_ranks = h5::read_int_attribute(root, "ranks").value_or(0);
+    state.time = h5::read_double_attribute(root, "time").value_or(0.0);
+    state.dt = h5::read_double_attribute(root, "dt").value_or(0.0);
+    state.liquid_initial = h5::read_double_attribute(root, "liquid_initial").value_or(0.0);
+    state.wall_angle = h5::read_double_attribute(root, "wall_angle").value_or(0.0);
+    state.case_text = h5::read_string_attribute(root, "case_text").value_or("");
+    state.case_dir = h5::read_string_attribute(root, "case_dir").value_or("");
+    state.overrides = split_lines(h5::read_string_attribute(root, "case_overrides").value_or(""));
+    state.total_particles = h5::read_uint_attribute(root, "particles").value_or(0);
+    state.total_contacts = h5::read_uint_attribute(root, "contacts").value_or(0);
+
+    const RowBlock pb = h5::even_rows(state.total_particles, comm);
+    const RowBlock cb = h5::even_rows(state.total_contacts, comm);
+    const auto n = static_cast<std::size_t>(pb.count);
+    const auto m = static_cast<std::size_t>(cb.count);
+    CheckpointParticles& s = state.particles;
+    s.resize(n);
+    {
+        h5::Handle g = h5::open_group(root, "particles", status);
+        const hid_t gid = g.get();
+        std::vector<std::uint64_t> ids(n);
+        h5::read_rows(gid, "id", pb, {}, ids.data(), comm, status);
+        s.gid.assign(ids.begin(), ids.end());
+        const std::vector<hsize_t> vec{3};
+        for (auto [name, field] : {std::pair{"position", &s.x}, std::pair{"velocity", &s.v}, std::pair{"angular_velocity", &s.omega},
+                                   std::pair{"force", &s.force}, std::pair{"torque", &s.torque}, std::pair{"x_at_build", &s.x_at_build}}) {
+            std::vector<double> flat(3 * n);
+            h5::read_rows(gid, name, pb, vec, flat.data(), comm, status);
+            for (std::size_t i = 0; i < n; ++i) (*field)[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+        }
+        for (auto [name, field] : {std::pair{"radius", &s.radius}, std::pair{"mass", &s.mass}, std::pair{"inertia", &s.inertia},
+                                   std::pair{"film", &s.film}})
+            h5::read_rows(gid, name, pb, {}, field->data(), comm, status);
+        h5::Handle w = h5::open_group(gid, "wall_history", status);
+        HistoryColumns walls;
+        walls.resize(n * k_max_walls);
+        read_histories(w.get(), pb, {k_max_walls}, walls, comm, status);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t j = 0; j < static_cast<std::size_t>(k_max_walls); ++j) s.wall_history[i][j] = walls.get(i * k_max_walls + j);
+    }
+    {
+        h5::Handle g = h5::open_group(root, "contacts", status);
+        std::vector<std::uint64_t> ids(2 * m);
+        h5::read_rows(g.get(), "ids", cb, {2}, ids.data(), comm, status);
+        HistoryColumns hist;
+        hist.resize(m);
+        read_histories(g.get(), cb, {}, hist, comm, status);
+        state.contacts.resize(m);
+        for (std::size_t k = 0; k < m; ++k) state.contacts[k] = {ids[2 * k], ids[2 * k + 1], hist.get(k)};
+    }
+    status.check(file.close(), "closing the file");
+
+    // the values themselves: ids ascending, contacts canonical, physical sizes
+    if (status.ok()) {
+        for (std::size_t i = 0; i < n && status.ok(); ++i) {
+            if (i > 0 && !(s.gid[i - 1] < s.gid[i])) status.fail("particle ids are not strictly ascending");
+            if (!(s.radius[i] > 0.0 && s.mass[i] > 0.0 && s.inertia[i] > 0.0 && std::isfinite(s.film[i])))
+                status.fail("particle " + std::to_string(s.gid[i]) + " has an invalid radius, mass, inertia or film");
+        }
+        for (std::size_t k = 0; k < m && status.ok(); ++k)
+            if (!(state.contacts[k].first < state.contacts[k].second))
+                status.fail("contact " + std::to_string(k + cb.offset) + " is not in canonical order (lower id first)");
+    }
+    status.agree_input(comm, context);
+    if (!(state.dt > 0.0)) throw CaseError(context + ": time step dt must be > 0");
+    return state;
+}
+
+// ---------------------------------------------------------------------------------------------
+// the case of a checkpoint
+// ---------------------------------------------------------------------------------------------
+
+SimulationSpec case_from_checkpoint(const CheckpointState& state, const std::string& path,
+                                    const std::vector<std::string>& extra_overrides)
+{
+    // load_case() reads files: give it the case text in a file of this process alone
+    std::random_device entropy;
+    const fs::path tmp = fs::temp_directory_path() /
+                         ("wetdem-restart-case-" + std::to_string(::getpid()) + "-" + std::to_string(entropy()) + ".toml");
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        out << state.case_text;
+        out.flush();
+        if (!out) throw CaseError("checkpoint '" + path + "': cannot write its case text to '" + tmp.string() + "'");
+    }
+    std::vector<std::string> overrides = state.overrides;
+    overrides.insert(overrides.end(), extra_overrides.begin(), extra_overrides.end());
+    // the particles come from the checkpoint: an initial CSV file need not exist any more
+    overrides.emplace_back("init.source=lattice");
+    SimulationSpec spec;
+    try {
+        spec = load_case(tmp.string(), overrides);
+    } catch (const CaseError& e) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw CaseError(replace_all(e.what(), tmp.string(), "checkpoint '" + path + "' (its case text)"));
+    }
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    spec.case_text = state.case_text;
+    for (const std::string& o : extra_overrides) {
+        std::string one = o;
+        std::replace(one.begin(), one.end(), '\n', ' ');
+        spec.case_text += "# --set " + one + "\n";
+    }
+    spec.case_dir = state.case_dir;
+    return spec;
+}
+
+// ---------------------------------------------------------------------------------------------
+// rotation
+// ---------------------------------------------------------------------------------------------
+
+CheckpointSeries::CheckpointSeries(MPI_Comm comm, std::string dir, int keep, std::int64_t resume_step)
+    : comm_(comm), dir_(std::move(dir)), keep_(std::max(keep, 1))
+{
+    if (resume_step < 0 || parallel::rank(comm_) != 0) return;
+    std::vector<std::pair<long long, std::string>> found;
+    const std::regex pattern("checkpoint_([0-9]+)\\.h5");
+    std::error_code ec;
+    for (fs::directory_iterator it(dir_, ec), end; !ec && it != end; it.increment(ec)) {
+        std::smatch match;
+        const std::string name = it->path().filename().string();
+        if (!std::regex_match(name, match, pattern)) continue;
+        const long long step = std::stoll(match[1].str());
+        if (step <= resume_step) found.emplace_back(step, it->path().string());
+    }
+    std::sort(found.begin(), found.end());
+    for (const auto& f : found) written_.push_back(f.second);
+}
+
+std::string CheckpointSeries::file_name(std::int64_t step)
+{
+    char name[48];
+    std::snprintf(name, sizeof name, "checkpoint_%010lld.h5", static_cast<long long>(step));
+    return name;
+}
+
+std::string CheckpointSeries::write(const CheckpointState& state)
+{
+    const std::string path = dir_ + "/" + file_name(state.step);
+    write_checkpoint(path, state, comm_);
+    if (parallel::rank(comm_) == 0) {
+        written_.erase(std::remove(written_.begin(), written_.end(), path), written_.end());
+        written_.push_back(path);
+        while (written_.size() > static_cast<std::size_t>(keep_)) {
+            std::error_code ec;
+            fs::remove(written_.front(), ec);  // the newer ones are complete: losing this one is safe
+            written_.erase(written_.begin());
+        }
+    }
+    return path;
+}
+
+}  // namespace wetdem::io

@@ -1,0 +1,111 @@
+#pragma once
+// Checkpoints: one HDF5 file holding everything a run needs to go on exactly where it stopped,
+// written collectively (MPI-IO) in global id order, so the file does not depend on the number of
+// ranks that wrote it and a run may resume on any number of ranks.
+//
+// Layout (units SI; every dataset has a "checksum" attribute that the reader verifies):
+//   /  attributes: creator = "wetdem", kind = "checkpoint", format_version, step, time, dt,
+//      liquid_initial (m^3, for the drift audit), wall_angle (rad), wall_angular_velocity
+//      (rad/s, 3), case_text, case_dir, case_overrides (the --set strings, one a line),
+//      particles, contacts (counts), ranks (that wrote it), random_state, units
+//   /particles/id (N) uint64 ascending, position velocity angular_velocity force torque
+//      x_at_build (N, 3), radius mass inertia film (N)
+//   /particles/wall_history/{tangential_spring, rolling_spring} (N, 6, 3), {share_first,
+//      share_second} (N, 6), flags (N, 6) uint8
+//   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
+//      (M, 3), share_first share_second (M), flags (M) uint8
+//   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
+// force and torque are stored because the first half-kick after a restart uses the forces of
+// the last step; recomputing them would advance the tangential springs a second time.
+// x_at_build (positions at the last neighbour-list build) makes the restarted run rebuild at
+// the same steps as the uninterrupted one.
+#include "core/contact_history.hpp"
+#include "core/particle_store.hpp"
+#include "io/case_spec.hpp"
+#include "io/errors.hpp"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wetdem::io {
+
+inline constexpr std::int64_t k_checkpoint_format_version = 1;
+/// The per-particle fields of the store a checkpoint carries (tests compare it with
+/// k_migrate_fields: a field added to the store must be added to the checkpoint too).
+inline constexpr FieldSet k_checkpoint_fields = f_gid | f_position | f_velocity | f_angular_velocity | f_radius | f_mass |
+                                                f_inertia | f_film | f_wall_history;
+
+/// Particles of one rank (write: its owned particles in any order; read: a slab of the id order).
+struct CheckpointParticles {
+    std::vector<GlobalId> gid;
+    std::vector<Vec3> x, v, omega, force, torque, x_at_build;
+    std::vector<double> radius, mass, inertia, film;
+    std::vector<WallHistorySet> wall_history;
+    [[nodiscard]] std::size_t size() const noexcept { return gid.size(); }
+    void resize(std::size_t n);
+};
+
+/// A live contact (touching or bridged) and its full history; first < second.
+struct ContactRecord {
+    GlobalId first = 0, second = 0;
+    ContactHistory history;
+};
+
+struct CheckpointState {
+    std::int64_t step = 0;
+    double time = 0.0;                ///< s (= step dt)
+    double dt = 0.0;                  ///< s
+    double liquid_initial = 0.0;      ///< total liquid at the start of the whole run, m^3
+    double wall_angle = 0.0;          ///< drum angle, rad (derived from time and the case; for readers)
+    Vec3 wall_angular_velocity = Vec3::Zero();  ///< rad/s (likewise)
+    std::string case_text;            ///< SimulationSpec::case_text
+    std::string case_dir;             ///< SimulationSpec::case_dir
+    std::vector<std::string> overrides;  ///< --set strings of the run (and of earlier restarts)
+    CheckpointParticles particles;
+    std::vector<ContactRecord> contacts;
+    // filled by read_checkpoint
+    std::uint64_t total_particles = 0, total_contacts = 0;
+    std::int64_t written_by_ranks = 0;
+};
+
+/// Writes `state` collectively to `path` (through `path`.tmp and a rename, so a file under the
+/// final name is always complete). \throws OutputError on every rank.
+void write_checkpoint(const std::string& path, const CheckpointState& state, MPI_Comm comm);
+
+/// Checks `path` on rank 0 (an HDF5 file, complete, a wetdem checkpoint of a format this code
+/// reads, with every dataset present and of the right shape), shares the verdict, then reads it
+/// collectively: each rank gets an even slab of the particles and of the contacts, both in id
+/// order. \throws CaseError, one line and the same on every rank, when the file is refused.
+[[nodiscard]] CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm);
+
+/// The case of a checkpoint: its case text loaded again with its overrides, then
+/// `extra_overrides` (--set at the restart) on top. case_text and case_dir are the checkpoint's
+/// (plus a "# --set" line per extra override). \throws CaseError.
+[[nodiscard]] SimulationSpec case_from_checkpoint(const CheckpointState& state, const std::string& path,
+                                                  const std::vector<std::string>& extra_overrides);
+
+/// The checkpoints of a run in its output directory: checkpoint_<step, 10 digits>.h5; the
+/// newest `keep` are kept, older ones of this run are deleted after a newer one is complete.
+class CheckpointSeries {
+public:
+    /// `resume_step` >= 0 (a restart): checkpoints already in `dir` with step <= resume_step
+    /// count as this run's older ones (those with a larger step, left by a run that went on
+    /// past the checkpoint, are never touched).
+    CheckpointSeries(MPI_Comm comm, std::string dir, int keep = 2, std::int64_t resume_step = -1);
+
+    /// Writes the checkpoint of state.step and returns its path. Collective. \throws OutputError.
+    std::string write(const CheckpointState& state);
+
+    [[nodiscard]] static std::string file_name(std::int64_t step);
+
+private:
+    MPI_Comm comm_;
+    std::string dir_;
+    int keep_;
+    std::vector<std::string> written_;  // oldest first
+};
+
+}  // namespace wetdem::io
