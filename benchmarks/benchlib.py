@@ -7,11 +7,15 @@
     benchlib.py data2csv DATA CSV        -> LAMMPS/LIGGGHTS 'sphere' data file to wetdem's CSV
                                             (id,x,y,z,vx,vy,vz,wx,wy,wz,radius); prints the count
     benchlib.py summary JSON             -> "particle_steps_per_second particles" of a wetdem run
+    benchlib.py detail JSON              -> "key=value ..." of a wetdem run (contacts, imbalance,
+                                            halo bytes, and for a wet run bridges and liquid drift)
     benchlib.py merge MAIN.tsv NEW.tsv [--drop CODE]...
                                          -> replace MAIN's rows of the codes in NEW (and of every
                                             --drop CODE) by NEW's rows
     benchlib.py report TSV OUT.md [--title T] [--meta KEY=VALUE]...
-                                         -> print the table, write the Markdown report
+                                         -> print the table, write the Markdown report; a
+                                            section of OUT.md between SECTION_BEGIN and
+                                            SECTION_END (benchmarks/scaling's) is kept
 """
 import argparse
 import collections
@@ -27,8 +31,11 @@ import sys
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 COLUMNS = ["code", "ranks", "rep", "steps", "particles", "loop_s", "ps_per_s",
-           "date_utc", "load1", "start_state", "version", "command", "priority"]
-CODES = ["wetdem", "LIGGGHTS", "LAMMPS"]
+           "date_utc", "load1", "start_state", "version", "command", "priority", "detail"]
+CODES = ["wetdem", "wetdem wet", "LIGGGHTS", "LAMMPS"]
+# benchmarks/scaling writes its section of RESULTS.md between these lines; report keeps it.
+SECTION_BEGIN = "<!-- benchmarks/scaling: begin -->"
+SECTION_END = "<!-- benchmarks/scaling: end -->"
 # The peers' own steady-flow row (../shared/peers/RESULTS.md, t = 1.5 s, 20k steps, 1 run each).
 PEER_REFERENCE = {("LIGGGHTS", 1): 2.89e6, ("LIGGGHTS", 2): 5.44e6,
                   ("LAMMPS", 1): 4.21e6, ("LAMMPS", 2): 7.72e6}
@@ -150,6 +157,38 @@ def cmd_summary(args):
     print("%.6e" % ps, int(n) if n is not None else 0)
 
 
+def cmd_detail(args):
+    try:
+        with open(args.json) as f:
+            s = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        die("cannot read %s: %s" % (args.json, e))
+    keys = ["contacts", "imbalance", "halo_bytes_per_step", "rebalances"]
+    if s.get("liquid") is True:
+        keys += ["bridges", "liquid_relative_drift"]
+    out = []
+    for k in keys:
+        v = s.get(k)
+        if isinstance(v, bool) or v is None:
+            continue
+        out.append("%s=%s" % (k, ("%d" % v) if isinstance(v, int) else ("%.3g" % v)))
+    print(" ".join(out))
+
+
+def kept_section(path):
+    """The lines of path from SECTION_BEGIN to SECTION_END (both included), or []."""
+    try:
+        with open(path) as f:
+            lines = f.read().split("\n")
+    except OSError:
+        return []
+    if SECTION_BEGIN not in lines:
+        return []
+    i = lines.index(SECTION_BEGIN)
+    j = lines.index(SECTION_END, i) if SECTION_END in lines[i:] else len(lines) - 1
+    return lines[i:j + 1]
+
+
 # ---- results table ------------------------------------------------------------------------
 
 def read_tsv(path):
@@ -205,6 +244,22 @@ def summarize(rows):
     return out
 
 
+def wet_cost(stats, k):
+    """The wet/dry cost on k ranks: dry particle-steps/s over wet particle-steps/s, the ratio of
+    the medians, and in brackets min - max of the ratio of the paired windows (same window
+    number: the two ran one after the other)."""
+    d, w = stats.get(("wetdem", k)), stats.get(("wetdem wet", k))
+    if not d or not w:
+        return "-"
+    dry = {r["rep"]: float(r["ps_per_s"]) for r in d["rows"]}
+    paired = [dry[r["rep"]] / float(r["ps_per_s"]) for r in w["rows"]
+              if r["rep"] in dry and float(r["ps_per_s"]) > 0]
+    text = "%.2f" % (d["median"] / w["median"])
+    if paired:
+        text += " (%.2f - %.2f)" % (min(paired), max(paired))
+    return text
+
+
 def cmd_report(args):
     rows = read_tsv(args.tsv)
     meta = dict(kv.split("=", 1) for kv in args.meta)
@@ -218,25 +273,28 @@ def cmd_report(args):
         nproc = str(os.cpu_count())
 
     # Plain-text table for the terminal.
-    print("\n%-9s %5s %4s  %-10s %-23s %s" % ("code", "ranks", "runs", "median", "(min - max)",
-                                            "particle-steps/s"))
+    print("\n%-10s %5s %4s  %-10s %-23s %s" % ("code", "ranks", "runs", "median", "(min - max)",
+                                             "particle-steps/s"))
     for c in codes:
         for k in ranks:
             s = stats.get((c, k))
             if s:
-                print("%-9s %5d %4d  %-10s (%s - %s)" % (c, k, s["n"], fmt(s["median"]),
-                                                        fmt(s["lo"]), fmt(s["hi"])))
+                print("%-10s %5d %4d  %-10s (%s - %s)" % (c, k, s["n"], fmt(s["median"]),
+                                                         fmt(s["lo"]), fmt(s["hi"])))
     ratio_lines = []
     for k in ranks:
-        w = stats.get(("wetdem", k))
         parts = []
-        for peer in ("LIGGGHTS", "LAMMPS"):
-            p = stats.get((peer, k))
-            parts.append("%.2f" % (w["median"] / p["median"]) if w and p else "-")
-        ratio_lines.append((k, parts[0], parts[1]))
-    print("\nratios of medians: ranks  wetdem/LIGGGHTS  wetdem/LAMMPS")
-    for k, a, b in ratio_lines:
-        print("                   %5d  %15s  %13s" % (k, a, b))
+        for mine in ("wetdem", "wetdem wet"):
+            w = stats.get((mine, k))
+            for peer in ("LIGGGHTS", "LAMMPS"):
+                p = stats.get((peer, k))
+                parts.append("%.2f" % (w["median"] / p["median"]) if w and p else "-")
+        parts.append(wet_cost(stats, k))
+        ratio_lines.append((k,) + tuple(parts))
+    print("\nratios of medians: ranks  wetdem/LIGGGHTS  wetdem/LAMMPS  wet/LIGGGHTS  wet/LAMMPS"
+          "  wet/dry cost (paired windows min - max)")
+    for k, a, b, c, d, e in ratio_lines:
+        print("                   %5d  %15s  %13s  %12s  %10s  %s" % (k, a, b, c, d, e))
 
     # Markdown report.
     L = []
@@ -263,6 +321,11 @@ def cmd_report(args):
     L.append("  dt = %s s)." % meta.get("dt", "2.5e-6"))
     if meta.get("state"):
         L.append("- Start state of the last run: %s" % meta["state"])
+    if any(k[0] == "wetdem wet" for k in stats):
+        L.append("- wetdem wet: the same drum and start state with `drivers/cases/drum_wet.toml` (liquid")
+        L.append("  bridges with the Willett force, migration, beta = 0.6, C_D = 0.5, no wall bridges); the")
+        L.append("  state CSV has no `film` column, so every particle starts with the case's film of 5 % of")
+        L.append("  its volume and bridges form at the existing contacts in the first steps of the window.")
     for c in codes:
         st = sorted({r.get("start_state") or "?" for r in rows if r["code"] == c})
         L.append("- %s started from: %s" % (c, ", ".join("`%s`" % x for x in st)))
@@ -311,12 +374,18 @@ def cmd_report(args):
                                                   ", ".join(sorted(steps)) or "-",
                                                   ", ".join(sorted(parts)) or "-"))
     L.append("")
-    L.append("Ratios of the medians (above 1: wetdem is faster):")
+    L.append("Ratios of the medians. `wetdem / PEER` (and `wetdem wet / PEER`) is wetdem's dry (wet)")
+    L.append("drum throughput over the peer's dry drum on the same number of ranks: above 1, wetdem is")
+    L.append("faster (issue 6's goal: 3 on 1 rank against LAMMPS, liquid included). `wet / dry cost`")
+    L.append("is wetdem's dry over its wet throughput, i.e. the time per particle-step with the liquid")
+    L.append("model over the time without it: 1.30 means the liquid costs 30 % more (goal of issues 3 and")
+    L.append("6: at most 1.3); in brackets min - max of that ratio over the paired windows (window i of")
+    L.append("the wet drum ran right after window i of the dry one).")
     L.append("")
-    L.append("| ranks | wetdem / LIGGGHTS | wetdem / LAMMPS |")
-    L.append("|---|---|---|")
-    for k, a, b in ratio_lines:
-        L.append("| %d | %s | %s |" % (k, a, b))
+    L.append("| ranks | wetdem / LIGGGHTS | wetdem / LAMMPS | wetdem wet / LIGGGHTS | wetdem wet / LAMMPS | wet / dry cost |")
+    L.append("|---|---|---|---|---|---|")
+    for line in ratio_lines:
+        L.append("| %d | %s | %s | %s | %s | %s |" % line)
     L.append("")
     ref = ", ".join("%s %d rank%s %.3g" % (c, k, "" if k == 1 else "s", v)
                     for (c, k), v in sorted(PEER_REFERENCE.items()))
@@ -325,14 +394,14 @@ def cmd_report(args):
     L.append("")
     L.append("## Every window")
     L.append("")
-    L.append("| code | ranks | window | steps | particles | loop (s) | particle-steps/s | load (1 min) | date (UTC) |")
-    L.append("|---|---|---|---|---|---|---|---|---|")
+    L.append("| code | ranks | window | steps | particles | loop (s) | particle-steps/s | load (1 min) | date (UTC) | end of the window |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|")
     for c in CODES:
         for r in sorted((r for r in rows if r["code"] == c),
                         key=lambda r: (int(r["ranks"]), int(r["rep"]))):
-            L.append("| %s | %s | %s | %s | %s | %s | %.3g | %s | %s |"
+            L.append("| %s | %s | %s | %s | %s | %s | %.3g | %s | %s | %s |"
                      % (c, r["ranks"], r["rep"], r["steps"], r["particles"], r["loop_s"] or "-",
-                        float(r["ps_per_s"]), r["load1"], r["date_utc"]))
+                        float(r["ps_per_s"]), r["load1"], r["date_utc"], r.get("detail") or "-"))
     L.append("")
     if meta.get("notes"):
         L.append("## Notes")
@@ -340,6 +409,9 @@ def cmd_report(args):
             if n.strip():
                 L.append("- " + n.strip())
         L.append("")
+    kept = kept_section(args.out)
+    if kept:
+        L += kept + [""]
     tmp = args.out + ".tmp"
     with open(tmp, "w") as f:
         f.write("\n".join(L))
@@ -355,6 +427,7 @@ def main():
     p = sub.add_parser("data2csv"); p.add_argument("data"); p.add_argument("csv")
     p.set_defaults(f=cmd_data2csv)
     p = sub.add_parser("summary"); p.add_argument("json"); p.set_defaults(f=cmd_summary)
+    p = sub.add_parser("detail"); p.add_argument("json"); p.set_defaults(f=cmd_detail)
     p = sub.add_parser("merge"); p.add_argument("main"); p.add_argument("new")
     p.add_argument("--drop", action="append", default=[], help="also remove this code's old rows")
     p.set_defaults(f=cmd_merge)
