@@ -119,6 +119,12 @@ Selection select_rows(hid_t dataset, const RowBlock& rows, const std::vector<hsi
 
 }  // namespace
 
+namespace {
+bool g_last_write_collective = false;
+}
+
+bool last_write_was_collective() noexcept { return g_last_write_collective; }
+
 void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 Handle& Handle::operator=(Handle&& o) noexcept
@@ -425,6 +431,9 @@ void write_rows(hid_t loc, const std::string& name, Type type, const RowBlock& r
         status.check(H5Dwrite(dset.get(), memory_type(type), sel.memory.get(), sel.file.get(), dxpl.get(),
                               rows.count > 0 && data != nullptr ? data : dummy),
                      "H5Dwrite(" + name + ")");
+        H5D_mpio_actual_io_mode_t mode = H5D_MPIO_NO_COLLECTIVE;
+        g_last_write_collective = comm != MPI_COMM_NULL && H5Pget_mpio_actual_io_mode(dxpl.get(), &mode) >= 0 &&
+                                  mode != H5D_MPIO_NO_COLLECTIVE;
     }
     const std::uint64_t local =
         rows.count > 0 && data != nullptr ? checksum_of(data, rows.count * width, type_size(type), rows.offset * width) : 0;

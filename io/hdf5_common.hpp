@@ -151,6 +151,10 @@ void read_rows(hid_t loc, const std::string& name, const RowBlock& rows, const s
     read_rows(loc, name, type_of<T>(), rows, row_shape, data, comm, status);
 }
 
+/// True when the last write_rows() on a parallel file went through collective MPI-IO (as
+/// H5Pget_mpio_actual_io_mode reports it), for tests.
+[[nodiscard]] bool last_write_was_collective() noexcept;
+
 /// Checksum of `elements` elements of `bytes_per_element` bytes, the first of which has global
 /// element index `first_index`: the wrapping sum of mix(index, bits) over the elements. Sums of
 /// parts add up to the checksum of the whole, so every rank checksums only its own rows.
