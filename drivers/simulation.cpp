@@ -83,12 +83,15 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
 void Simulation::set_up_grid(double r_max)
 {
     const Domain domain = make_domain(spec_);
-    // A bridge reaches at most the rupture distance of the largest bridge: with it in the list
-    // margin, a bridged pair never leaves the list before it ruptures.
+    // The list holds the pairs within contact + skin, and every bridged pair (listed at each
+    // rebuild whatever its distance: a bridge reaches at most the rupture distance of the
+    // largest bridge). The cells, and with them the halo, reach that far, so a bridged
+    // partner is always present; new bridges form only on contact, which the skin covers.
     margin_ = spec_.neighbor.skin;
-    if (liquid_)
-        margin_ += physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)));
-    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_, domain.periodic);
+    const double bridge_reach =
+        liquid_ ? physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)))
+                : 0.0;
+    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_ + bridge_reach, domain.periodic);
 }
 
 double Simulation::max_displacement_squared()
@@ -208,7 +211,17 @@ void Simulation::arrange_after_migration()
     });
     store_.permute_owned(order);
     halo_.build(store_, grid_, cell_owner_, comm_);
-    list_.build(store_, grid_, margin_);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> bridged;
+    if (liquid_) {
+        std::unordered_map<GlobalId, std::uint32_t> local;
+        for (std::size_t i = 0; i < store_.size(); ++i) local[store_.gid[i]] = static_cast<std::uint32_t>(i);
+        for (const auto& [key, h] : saved_history_) {
+            if (!h.wet) continue;
+            const auto a = local.find(key.first), b = local.find(key.second);
+            if (a != local.end() && b != local.end()) bridged.emplace_back(a->second, b->second);
+        }
+    }
+    list_.build(store_, grid_, margin_, bridged);
 
     // 5. the new pairs take their history back
     pair_history_.assign(list_.num_pairs(), ContactHistory{});
@@ -218,8 +231,8 @@ void Simulation::arrange_after_migration()
     }
     owned_index_.clear();
     for (std::size_t i = 0; i < store_.num_owned(); ++i) owned_index_[store_.gid[i]] = static_cast<std::uint32_t>(i);
-    // Every bridge of an owned particle must be listed again (the list margin covers the
-    // rupture distance), or its liquid would be lost: check it.
+    // Every bridge of an owned particle must be listed again, or its liquid would be lost:
+    // check it.
     std::size_t saved_bridges = 0;
     for (const auto& [key, h] : saved_history_)
         saved_bridges += h.wet && (owned_index_.count(key.first) || owned_index_.count(key.second));

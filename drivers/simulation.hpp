@@ -150,7 +150,7 @@ private:
     std::int64_t step_ = 0;
     ContactModel model_;
     CellGrid grid_;
-    double margin_ = 0.0;  // neighbour-list margin beyond contact: the skin
+    double margin_ = 0.0;  // neighbour-list margin beyond contact: the skin (bridged pairs are added)
     std::vector<int> cell_owner_;
     ParticleStore store_;
     parallel::Halo halo_;
