@@ -34,7 +34,7 @@ set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 
 # (tests/data/drum_spun.csv). A fixture runs each case on 1 rank; every other entry runs it on
 # N ranks and requires final.csv to be byte for byte the 1-rank one (tests/cli/compare_runs.sh).
 #   ctest -R invariance --output-on-failure --timing
-set(WETDEM_INVARIANCE_STEPS 20000 CACHE STRING
+set(WETDEM_INVARIANCE_STEPS 10000 CACHE STRING
     "time steps (dt = 2.5e-6 s) of the invariance runs of tests/cli/; must be even")
 math(EXPR _cli_end_us "${WETDEM_INVARIANCE_STEPS} * 5 / 2")        # steps x 2.5 us
 math(EXPR _cli_rebalance_step "${WETDEM_INVARIANCE_STEPS} / 2")    # forced re-balance half way

@@ -11,6 +11,7 @@
 # also checks that the integer columns of series.csv (particles, contacts, bridges) agree row
 # by row, which tests the intermediate states as well.
 # With --max-liquid-drift X it checks |liquid_relative_drift| < X in DIR/summary.json.
+# Values are compared as text (awk would compare numeric-looking fields as numbers).
 # Exit code: 0 on success, 1 on any difference or failed check, 2 on a usage error.
 set -u
 
@@ -67,13 +68,13 @@ if ! cmp -s "$ref/final.csv" "$out/final.csv"; then
     awk -F, -v np="$np" '
         NR == FNR { ref[FNR] = $0; n_ref = FNR; next }
         { n_out = FNR }
-        !found && ref[FNR] != $0 {
+        !found && (ref[FNR] "") != ($0 "") {
             found = 1
             split(ref[FNR], r, ",")
             if (FNR == 1) { printf "first difference: the header (line 1)\n  ref: %s\n  np%s: %s\n", ref[1], np, $0; next }
             printf "first differing particle: line %d, id %s (np%s id %s)\n", FNR, r[1], np, $1
             for (k = 1; k <= NF || k in r; ++k)
-                if (r[k] != $k) printf "  %-7s ref %-26s np%s %s\n", (k in head ? head[k] : "col" k), r[k], np, $k
+                if ((r[k] "") != ($k "")) printf "  %-7s ref %-26s np%s %s\n", (k in head ? head[k] : "col" k), r[k], np, $k
             print "  ref line: " ref[FNR]
             print "  np" np " line: " $0
         }
@@ -81,7 +82,7 @@ if ! cmp -s "$ref/final.csv" "$out/final.csv"; then
         END {
             if (n_ref != n_out) printf "line counts differ: ref %d, np%s %d\n", n_ref, np, n_out
         }' "$ref/final.csv" "$out/final.csv" >&2
-    n_diff=$(awk 'NR == FNR { ref[FNR] = $0; next } ref[FNR] != $0 { ++n } END { print n + 0 }' "$ref/final.csv" "$out/final.csv")
+    n_diff=$(awk 'NR == FNR { ref[FNR] = $0; next } (ref[FNR] "") != ($0 "") { ++n } END { print n + 0 }' "$ref/final.csv" "$out/final.csv")
     fail "np=$np: final.csv is not bit-identical to the reference ($n_diff differing lines)"
 fi
 echo "compare_runs.sh: np=$np: final.csv is bit-identical to $ref/final.csv ($(($(wc -l < "$out/final.csv") - 1)) particles)"
@@ -101,7 +102,7 @@ if [ -s "$ref/series.csv" ] && [ -s "$out/series.csv" ]; then
             split("particles contacts bridges", names, " ")
             for (i = 1; i <= 3; ++i) {
                 a = pick(ref[FNR], names[i], 1); b = pick($0, names[i], 0)
-                if (a != b) {
+                if ((a "") != (b "")) {
                     printf "series.csv row %d (time %s): %s ref %s, np%s %s\n", FNR - 1, pick($0, "time", 0), names[i], a, np, b
                     bad = 1
                 }
