@@ -59,6 +59,13 @@ struct OutputCost {
     std::uintmax_t snapshot_bytes = 0, checkpoint_bytes = 0;  // of the last one
 };
 
+std::string short_number(double x)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", x);
+    return text;
+}
+
 std::uintmax_t file_size(const std::string& path)
 {
     std::error_code ec;
@@ -126,7 +133,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         overrides.insert(overrides.end(), cl.overrides.begin(), cl.overrides.end());
         if (spec.time.dt != checkpoint->dt)
             throw io::CaseError("--restart " + cl.restart + ": time.dt cannot change at a restart (the checkpoint's is " +
-                                std::to_string(checkpoint->dt) + " s)");
+                                short_number(checkpoint->dt) + " s)");
     } else {
         spec = io::load_case(cl.case_path, cl.overrides);
     }
@@ -136,8 +143,8 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     }
     const auto n_steps = static_cast<std::int64_t>(std::llround(spec.time.end_time / spec.time.dt));
     if (checkpoint && n_steps < checkpoint->step)
-        throw io::CaseError("--restart " + cl.restart + ": the end time " + std::to_string(spec.time.end_time) +
-                            " s lies before the checkpoint's time " + std::to_string(checkpoint->time) +
+        throw io::CaseError("--restart " + cl.restart + ": the end time " + short_number(spec.time.end_time) +
+                            " s lies before the checkpoint's time " + short_number(checkpoint->time) +
                             " s (give a later --end-time)");
     if (!restarting) io::prepare_output_dir(cl.out_dir);
     std::optional<Simulation> sim_holder;

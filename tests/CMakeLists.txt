@@ -101,3 +101,75 @@ _cli_error_test(output_dir "/proc/forbidden/x"
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #4: snapshots, XDMF and checkpoint/restart of the real executable (tests/cli/restart_*.sh)
+# ==============================================================================================
+#   ctest -R "^io4_" --output-on-failure
+set(_io4_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(_io4_out ${CMAKE_BINARY_DIR}/io4)
+set(_io4_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+set(_io4_tools --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>)
+set(_io4_wet_case ${_io4_dir}/drum_spun_wet.toml)
+set(_io4_tests)
+
+# Exact restart: 200 + 200 steps of the wet spun-up drum, straight vs. checkpoint + --restart;
+# final.csv and the final checkpoints' data must be identical (same and different rank counts).
+foreach(_pair "1;1" "2;2" "2;3")
+  list(GET _pair 0 _np)
+  list(GET _pair 1 _np2)
+  add_test(NAME io4_restart_exact_np${_np}_to_np${_np2}
+           COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_wet_case} --steps 400 --dt 2.5e-6
+                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_${_np}_${_np2})
+  set_tests_properties(io4_restart_exact_np${_np}_to_np${_np2} PROPERTIES PROCESSORS ${_np2}
+                       PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
+  list(APPEND _io4_tests io4_restart_exact_np${_np}_to_np${_np2})
+endforeach()
+
+# A signal to mpiexec mid-run leaves a checkpoint from which the run finishes.
+foreach(_sig TERM USR1)
+  add_test(NAME io4_restart_after_sig${_sig}
+           COMMAND ${_io4_dir}/restart_sigterm.sh ${_io4_tools} --case ${_io4_wet_case} --dt 2.5e-6 --np 2
+                   --signal ${_sig} --out ${_io4_out}/sig${_sig})
+  set_tests_properties(io4_restart_after_sig${_sig} PROPERTIES PROCESSORS 2 PASS_REGULAR_EXPRESSION "restart_sigterm.sh: OK")
+  list(APPEND _io4_tests io4_restart_after_sig${_sig})
+endforeach()
+
+# The XDMF series, written on 3 ranks and continued on 2 after a restart, read by meshio.
+add_test(NAME io4_snapshots_meshio
+         COMMAND ${_io4_dir}/restart_snapshots_meshio.sh ${_io4_tools} --case ${_io4_wet_case} --dt 2.5e-6
+                 --np 3 --np-restart 2 --out ${_io4_out}/meshio)
+set_tests_properties(io4_snapshots_meshio PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_snapshots_meshio.sh: OK")
+list(APPEND _io4_tests io4_snapshots_meshio)
+
+# Bad input to --restart: one "wetdem: error: ..." line, a non-zero exit, on every rank count.
+add_test(NAME io4_restart_bad_files
+         COMMAND ${_io4_dir}/restart_make_bad_files.sh ${_io4_tools} --case ${_io4_dir}/drum_spun.toml
+                 --out ${_io4_out}/bad)
+set_tests_properties(io4_restart_bad_files PROPERTIES FIXTURES_SETUP io4_bad_files PROCESSORS 2)
+list(APPEND _io4_tests io4_restart_bad_files)
+function(_io4_error_test name np expected)
+  add_test(NAME io4_restart_error_${name}_np${np}
+           COMMAND ${_io4_dir}/expect_error.sh "${expected}" -- ${MPIEXEC_EXECUTABLE} -n ${np} --oversubscribe
+                   $<TARGET_FILE:wetdem> ${ARGN})
+  set_tests_properties(io4_restart_error_${name}_np${np} PROPERTIES FIXTURES_REQUIRED io4_bad_files PROCESSORS ${np}
+                       PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+  set(_io4_tests ${_io4_tests} io4_restart_error_${name}_np${np} PARENT_SCOPE)
+endfunction()
+foreach(_np 1 2 3)
+  _io4_error_test(truncated ${_np} "truncated or damaged" --restart ${_io4_out}/bad/truncated.h5 --out ${_io4_out}/bad/o)
+  _io4_error_test(foreign ${_np} "not one written by wetdem" --restart ${_io4_out}/bad/foreign.h5 --out ${_io4_out}/bad/o)
+endforeach()
+_io4_error_test(version 2 "format version 99" --restart ${_io4_out}/bad/version.h5 --out ${_io4_out}/bad/o)
+_io4_error_test(not_hdf5 2 "not an HDF5 file" --restart ${_io4_out}/bad/notes.h5 --out ${_io4_out}/bad/o)
+_io4_error_test(snapshot 2 "not a checkpoint" --restart ${_io4_out}/bad/snapshot.h5 --out ${_io4_out}/bad/o)
+_io4_error_test(output_dir 3 "/proc/forbidden/x" --restart ${_io4_out}/bad/good.h5 --out /proc/forbidden/x)
+_io4_error_test(case_too 2 "give no case file" ${_io4_dir}/drum_spun.toml --restart ${_io4_out}/bad/good.h5
+                --out ${_io4_out}/bad/o)
+_io4_error_test(end_before 2 "lies before the checkpoint" --restart ${_io4_out}/bad/good.h5 --end-time 1e-5
+                --out ${_io4_out}/bad/o)
+set_tests_properties(${_io4_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 300)
+# ==============================================================================================
+# END issue #4
+# ==============================================================================================
