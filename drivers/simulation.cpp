@@ -405,6 +405,9 @@ void Simulation::restore(const io::CheckpointState& state)
     const io::CheckpointParticles& in = state.particles;
     const int me = parallel::rank(comm_), n_ranks = parallel::size(comm_);
     const std::size_t n = in.size();
+    if (state.walls != static_cast<int>(walls_.size()))  // the same on every rank
+        throw io::CaseError("the checkpoint holds the histories of " + std::to_string(state.walls) + " walls, the case has " +
+                            std::to_string(walls_.size()));
 
     // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
     double r_local = 0.0;
@@ -512,6 +515,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.wall_angular_velocity = drum_angular_velocity(time());
     out.case_text = spec_.case_text;
     out.case_dir = spec_.case_dir;
+    out.walls = static_cast<int>(walls_.size());
     const std::size_t n = store_.num_owned();
     io::CheckpointParticles& p = out.particles;
     p.resize(n);

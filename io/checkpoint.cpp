@@ -10,6 +10,7 @@
 #include "parallel/comm.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -170,9 +172,9 @@ struct Expected {
     bool per_contact;
 };
 
-const std::vector<Expected>& expected_datasets()
+std::vector<Expected> expected_datasets(hsize_t walls)
 {
-    static const std::vector<Expected> list = {
+    return {
         {"particles/id", {}, false},
         {"particles/position", {3}, false},
         {"particles/velocity", {3}, false},
@@ -184,11 +186,11 @@ const std::vector<Expected>& expected_datasets()
         {"particles/mass", {}, false},
         {"particles/inertia", {}, false},
         {"particles/film", {}, false},
-        {"particles/wall_history/tangential_spring", {k_max_walls, 3}, false},
-        {"particles/wall_history/rolling_spring", {k_max_walls, 3}, false},
-        {"particles/wall_history/share_first", {k_max_walls}, false},
-        {"particles/wall_history/share_second", {k_max_walls}, false},
-        {"particles/wall_history/flags", {k_max_walls}, false},
+        {"particles/wall_history/tangential_spring", {walls, 3}, false},
+        {"particles/wall_history/rolling_spring", {walls, 3}, false},
+        {"particles/wall_history/share_first", {walls}, false},
+        {"particles/wall_history/share_second", {walls}, false},
+        {"particles/wall_history/flags", {walls}, false},
         {"contacts/ids", {2}, true},
         {"contacts/tangential_spring", {3}, true},
         {"contacts/rolling_spring", {3}, true},
@@ -196,7 +198,6 @@ const std::vector<Expected>& expected_datasets()
         {"contacts/share_second", {}, true},
         {"contacts/flags", {}, true},
     };
-    return list;
 }
 
 /// Rank 0's verdict on a file given to --restart: "" when it may be read.
@@ -224,7 +225,7 @@ std::string validate(const std::string& path)
     if (*version != k_checkpoint_format_version)
         return "checkpoint format version " + std::to_string(*version) + "; this wetdem reads version " +
                std::to_string(k_checkpoint_format_version);
-    for (const char* name : {"step", "ranks"})
+    for (const char* name : {"step", "ranks", "walls"})
         if (!h5::read_int_attribute(root, name)) return std::string("attribute '") + name + "' is missing";
     for (const char* name : {"time", "dt", "liquid_initial", "wall_angle"})
         if (!h5::read_double_attribute(root, name)) return std::string("attribute '") + name + "' is missing";
@@ -234,7 +235,9 @@ std::string validate(const std::string& path)
     const auto m = h5::read_uint_attribute(root, "contacts");
     if (!n || !m) return "attribute 'particles' or 'contacts' is missing";
     if (*n == 0) return "holds no particles";
-    for (const Expected& e : expected_datasets()) {
+    const std::int64_t walls = *h5::read_int_attribute(root, "walls");
+    if (walls < 0 || walls > k_max_walls) return "attribute 'walls' is out of range";
+    for (const Expected& e : expected_datasets(static_cast<hsize_t>(walls))) {
         std::vector<hsize_t> want{e.per_contact ? *m : *n};
         want.insert(want.end(), e.tail.begin(), e.tail.end());
         const std::vector<hsize_t> shape = h5::dataset_shape(root, e.name);
@@ -268,6 +271,9 @@ void CheckpointParticles::resize(std::size_t n)
 
 void write_checkpoint(const std::string& path, const CheckpointState& state, MPI_Comm comm)
 {
+    if (state.walls < 0 || state.walls > k_max_walls)
+        throw std::invalid_argument("write_checkpoint: walls = " + std::to_string(state.walls) + " is out of range");
+    const auto walls = static_cast<std::size_t>(state.walls);
     const CheckpointParticles& s = state.particles;
     std::vector<ParticleRow> prows(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -317,6 +323,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "particles", static_cast<std::uint64_t>(pb.total), status);
     h5::write_attribute(root, "contacts", static_cast<std::uint64_t>(cb.total), status);
     h5::write_attribute(root, "ranks", static_cast<std::int64_t>(parallel::size(comm)), status);
+    h5::write_attribute(root, "walls", static_cast<std::int64_t>(walls), status);
     h5::write_attribute(root, "random_state", std::string(k_random_state), status);
     h5::write_attribute(root, "units", std::string(k_units), status);
     {
@@ -345,11 +352,11 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         h5::write_rows(g.get(), "film", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.film; }).data(), "m^3", comm,
                        status);
         h5::Handle w = h5::create_group(g.get(), "wall_history", status);
-        HistoryColumns walls;
-        walls.resize(p.size() * k_max_walls);
+        HistoryColumns history;
+        history.resize(p.size() * walls);
         for (std::size_t k = 0; k < p.size(); ++k)
-            for (int j = 0; j < k_max_walls; ++j) walls.set(k * k_max_walls + static_cast<std::size_t>(j), p[k].walls[j]);
-        write_histories(w.get(), pb, {k_max_walls}, walls, comm, status);
+            for (std::size_t j = 0; j < walls; ++j) history.set(k * walls + j, p[k].walls[j]);
+        write_histories(w.get(), pb, {walls}, history, comm, status);
     }
     {
         h5::Handle g = h5::create_group(root, "contacts", status);
@@ -392,6 +399,7 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     CheckpointState state;
     state.step = h5::read_int_attribute(root, "step").value_or(0);
     state.written_by_ranks = h5::read_int_attribute(root, "ranks").value_or(0);
+    state.walls = static_cast<int>(h5::read_int_attribute(root, "walls").value_or(0));
     state.time = h5::read_double_attribute(root, "time").value_or(0.0);
     state.dt = h5::read_double_attribute(root, "dt").value_or(0.0);
     state.liquid_initial = h5::read_double_attribute(root, "liquid_initial").value_or(0.0);
@@ -425,11 +433,12 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
                                    std::pair{"film", &s.film}})
             h5::read_rows(gid, name, pb, {}, field->data(), comm, status);
         h5::Handle w = h5::open_group(gid, "wall_history", status);
-        HistoryColumns walls;
-        walls.resize(n * k_max_walls);
-        read_histories(w.get(), pb, {k_max_walls}, walls, comm, status);
+        const auto walls = static_cast<std::size_t>(state.walls);
+        HistoryColumns history;
+        history.resize(n * walls);
+        read_histories(w.get(), pb, {walls}, history, comm, status);
         for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = 0; j < static_cast<std::size_t>(k_max_walls); ++j) s.wall_history[i][j] = walls.get(i * k_max_walls + j);
+            for (std::size_t j = 0; j < walls; ++j) s.wall_history[i][j] = history.get(i * walls + j);
     }
     {
         h5::Handle g = h5::open_group(root, "contacts", status);

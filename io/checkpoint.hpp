@@ -7,11 +7,12 @@
 //   /  attributes: creator = "wetdem", kind = "checkpoint", format_version, step, time, dt,
 //      liquid_initial (m^3, for the drift audit), wall_angle (rad), wall_angular_velocity
 //      (rad/s, 3), case_text, case_dir, case_overrides (the --set strings, one a line),
-//      particles, contacts (counts), ranks (that wrote it), random_state, units
+//      particles, contacts (counts), ranks (that wrote it), walls (W, of the case),
+//      random_state, units
 //   /particles/id (N) uint64 ascending, position velocity angular_velocity force torque
 //      x_at_build (N, 3), radius mass inertia film (N)
-//   /particles/wall_history/{tangential_spring, rolling_spring} (N, 6, 3), {share_first,
-//      share_second} (N, 6), flags (N, 6) uint8
+//   /particles/wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first,
+//      share_second} (N, W), flags (N, W) uint8
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
@@ -64,6 +65,7 @@ struct CheckpointState {
     std::string case_text;            ///< SimulationSpec::case_text
     std::string case_dir;             ///< SimulationSpec::case_dir
     std::vector<std::string> overrides;  ///< --set strings of the run (and of earlier restarts)
+    int walls = k_max_walls;          ///< walls of the case: wall histories are stored for these only
     CheckpointParticles particles;
     std::vector<ContactRecord> contacts;
     // filled by read_checkpoint
