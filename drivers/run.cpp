@@ -261,7 +261,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         if (checkpoint_every > 0 && sim.step() % checkpoint_every == 0 && sim.step() != n_steps) write_checkpoint();
         progress.update({sim.time(), static_cast<double>(n_steps) * spec.time.dt, sim.step(), imbalance, drift});
         sim.timer().mark(Phase::Output);
-        if (sim.stop_signal() != 0) {  // the same step on every rank: it came with the rebuild test
+        if (sim.stop_signal() != 0 && sim.step() < n_steps) {  // the same step on every rank (the rebuild test's collective)
             stopped_by = sim.stop_signal();
             break;
         }

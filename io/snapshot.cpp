@@ -5,6 +5,7 @@
 #include "io/snapshot_order.hpp"
 #include "parallel/comm.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
@@ -115,6 +116,9 @@ void SnapshotSeries::write(std::int64_t index, const std::vector<SnapshotParticl
     if (parallel::rank(comm_) == 0) {
         // a rewritten snapshot (same step after a restart) replaces its old entry
         while (!frames_.empty() && frames_.back().step >= info.step) frames_.pop_back();
+        // and an older frame whose file this one replaces (a restart with another interval)
+        frames_.erase(std::remove_if(frames_.begin(), frames_.end(), [&name](const XdmfFrame& f) { return f.file == name; }),
+                      frames_.end());
         frames_.push_back({name, info.step, info.time, counts.particles});
         error = write_xdmf(xdmf_path(), frames_);
     }
