@@ -409,17 +409,22 @@ void Simulation::restore(const io::CheckpointState& state)
         throw io::CaseError("the checkpoint holds the histories of " + std::to_string(state.walls) + " walls, the case has " +
                             std::to_string(walls_.size()));
 
+    // The decomposition, the halo and the neighbour list are built as the uninterrupted run built
+    // them at its last rebuild: from the positions of that moment (x_at_build). The list is then
+    // valid for exactly as long as that run's was, and the next rebuild comes at the same step.
+    // The current positions are put back afterwards and sent to the ghosts.
+
     // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
     double r_local = 0.0;
     for (const double r : in.radius) r_local = std::max(r_local, r);
     set_up_grid(std::max(parallel::allreduce(r_local, parallel::Op::Max, comm_), spec_.particle.radius));
     std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
-    for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x[i])];
+    for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
 
-    // 2. this rank's slab as owned particles, with the forces of the last step
+    // 2. this rank's slab as owned particles at their build positions, with the forces of the last step
     for (std::size_t i = 0; i < n; ++i) {
-        store_.add_owned(in.gid[i], in.x[i], in.v[i], in.omega[i], in.radius[i], in.mass[i], in.inertia[i], in.film[i]);
+        store_.add_owned(in.gid[i], in.x_at_build[i], in.v[i], in.omega[i], in.radius[i], in.mass[i], in.inertia[i], in.film[i]);
         store_.wall_history[i] = in.wall_history[i];
         store_.force[i] = in.force[i];
         store_.torque[i] = in.torque[i];
@@ -464,19 +469,19 @@ void Simulation::restore(const io::CheckpointState& state)
                 if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(entry);
         }
 
-    // 4. every particle to the owner of its cell, carrying force, torque, the position at the
-    //    last list build and its contacts; then the second half of a rebuild
+    // 4. every particle to the owner of its cell, carrying force, torque, its current position
+    //    and its contacts; then the second half of a rebuild
     saved_history_.clear();
-    std::unordered_map<GlobalId, Vec3> built_at;
+    std::unordered_map<GlobalId, Vec3> now_at;
     std::vector<int> dest(n);
     for (std::size_t i = 0; i < n; ++i) {
-        dest[i] = cell_owner_[grid_.cell_of(in.x[i])];
+        dest[i] = cell_owner_[grid_.cell_of(in.x_at_build[i])];
         if (dest[i] != me) continue;
-        built_at[in.gid[i]] = in.x_at_build[i];
+        now_at[in.gid[i]] = in.x[i];
         for (const Entry& e : attached[i]) saved_history_[e.first] = e.second;
     }
     auto pack = [&](std::size_t i, std::vector<std::byte>& buf) {
-        const Vec3 head[3] = {in.force[i], in.torque[i], in.x_at_build[i]};
+        const Vec3 head[3] = {in.force[i], in.torque[i], in.x[i]};
         buf.resize(sizeof head);
         std::memcpy(buf.data(), static_cast<const void*>(head), sizeof head);
         for (const Entry& e : attached[i]) append_entry(buf, e);
@@ -486,7 +491,7 @@ void Simulation::restore(const io::CheckpointState& state)
         std::memcpy(static_cast<void*>(head), data, sizeof head);
         store_.force[i] = head[0];
         store_.torque[i] = head[1];
-        built_at[store_.gid[i]] = head[2];
+        now_at[store_.gid[i]] = head[2];
         for (std::size_t at = sizeof head; at + sizeof(Entry) <= bytes; at += sizeof(Entry)) {
             Entry entry;
             std::memcpy(static_cast<void*>(&entry), data + at, sizeof(Entry));
@@ -495,9 +500,9 @@ void Simulation::restore(const io::CheckpointState& state)
     };
     ++rebuilds_;
     migrations_ += static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
-    arrange_after_migration();
-    // rebuild again when the uninterrupted run would have: displacements since ITS last build
-    for (std::size_t i = 0; i < store_.num_owned(); ++i) x_at_build_[i] = built_at.at(store_.gid[i]);
+    arrange_after_migration();  // x_at_build_ = the build positions
+    for (std::size_t i = 0; i < store_.num_owned(); ++i) store_.x[i] = now_at.at(store_.gid[i]);
+    halo_.update(store_);
 
     step_ = state.step;
     liquid_initial_ = state.liquid_initial;
