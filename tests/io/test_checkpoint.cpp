@@ -312,3 +312,41 @@ TEST_CASE("A stop flag raised on one rank stops every rank after the same step",
     sim.advance();
     CHECK(sim.stop_signal() == 0);
 }
+
+TEST_CASE("The case of a checkpoint comes back with its overrides, and --set on top", "[io]")
+{
+    io::CheckpointState state;
+    // a CSV-sourced case whose CSV file is not where the checkpoint is read: not needed any more
+    state.case_text = "scenario = \"drum\"\n[init]\nsource = \"csv\"\ncsv_file = \"gone.csv\"\n[drum]\nrpm = 30.0\n"
+                      "# --set drum.rpm=35\n";
+    state.case_dir = "/nowhere";
+    state.overrides = {"drum.rpm=35", "time.dt=2e-6"};
+    const io::SimulationSpec spec = io::case_from_checkpoint(state, "ck.h5", {"output.checkpoint_interval=500"});
+    CHECK(spec.drum.rpm == 35.0);
+    CHECK(spec.time.dt == 2e-6);
+    CHECK(spec.output.checkpoint_interval == 500);
+    CHECK(spec.case_dir == "/nowhere");
+    CHECK(spec.case_text == state.case_text + "# --set output.checkpoint_interval=500\n");
+
+    CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {"drum.rmp=3"}), Contains("drum.rmp") && Contains("--set"));
+    state.case_text += "[bogus]\nkey = 1\n";
+    CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {}), Contains("checkpoint 'ck.h5' (its case text)") && Contains("bogus"));
+}
+
+TEST_CASE("A long case text (beyond HDF5's 64 KiB compact attributes) survives a checkpoint", "[io][mpi]")
+{
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const auto dir = test::TempDir::shared(comm);
+    auto spec = testing::sheared_box_spec(false);
+    drivers::Simulation sim(spec, testing::sheared_particles(spec), comm);
+    io::CheckpointState state = sim.checkpoint_state();
+    state.case_text.clear();
+    for (int k = 0; k < 4000; ++k) state.case_text += "# line " + std::to_string(k) + " of a long, well commented case\n";
+    REQUIRE(state.case_text.size() > 100000);
+    state.overrides = {"drum.rpm=35", "time.dt=2e-6"};
+    io::write_checkpoint(dir.file("long.h5"), state, comm);
+    const io::CheckpointState back = io::read_checkpoint(dir.file("long.h5"), comm);
+    CHECK(back.case_text == state.case_text);
+    CHECK(back.overrides == state.overrides);
+    CHECK(back.walls == 2);  // the sheared box: walls at z lo and z hi
+}
