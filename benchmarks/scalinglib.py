@@ -18,8 +18,10 @@
     scalinglib.py report TSV OUT.md [--results RESULTS.md] [--meta KEY=VALUE]...
         write the Markdown section (and put it into RESULTS.md between the section markers of
         benchlib.py), print it
-    scalinglib.py estimate TSV --steps N --reps R --big-steps N --check-steps N
-        seconds a run with these settings would take, scaled from the rows of TSV
+    scalinglib.py estimate TSV --steps N --reps R --big-steps N --check-steps N --big-k K [--key KEY]... [--best]
+        seconds a run with these settings would take, scaled from the rows of TSV (only the
+        configurations KEY = kind/variant/copies/ranks if given; --best: at the best
+        particle-steps/s of the rows per variant and rank count, for a quiet machine)
 """
 import argparse
 import collections
@@ -515,17 +517,33 @@ def put_section(path, text):
 
 def cmd_estimate(args):
     """Seconds for a run with the given settings: per configuration, the start-up time measured
-    (elapsed - loop) plus the loop time scaled by the steps, times the windows."""
+    (elapsed - loop) plus the loop time scaled by the steps, times the windows. With --best, the
+    loop runs at the best particle-steps/s any row shows for the same variant and rank count, and
+    the start-up is the shortest of the rows with the same copies: an estimate for a quiet machine
+    from rows timed on a loaded one (a rank that waits for the CPU makes a row useless)."""
     rows = read_tsv(args.tsv)
     total = 0.0
     per = collections.defaultdict(list)
+    best_ps = collections.defaultdict(float)
+    best_start = {}
     for r in rows:
         per[key_of(r)].append(r)
+        k = (r["variant"], r["ranks"])
+        best_ps[k] = max(best_ps[k], float(r["ps_per_s"]))
+        st = max(0.0, float(r["elapsed_s"]) - float(r["loop_s"]))
+        best_start[r["copies"]] = min(best_start.get(r["copies"], st), st)
     for key, rs in per.items():
+        if args.key and key not in args.key:
+            continue
         kind, copies = rs[0]["kind"], rs[0]["copies"]
-        loop = statistics.median(float(r["loop_s"]) for r in rs)
-        start = statistics.median(max(0.0, float(r["elapsed_s"]) - float(r["loop_s"])) for r in rs)
         steps = int(rs[0]["steps"])
+        n = int(rs[0]["particles"])
+        if args.best:
+            start = best_start[copies]
+            loop = n * steps / best_ps[(rs[0]["variant"], rs[0]["ranks"])]
+        else:
+            loop = statistics.median(float(r["loop_s"]) for r in rs)
+            start = statistics.median(max(0.0, float(r["elapsed_s"]) - float(r["loop_s"])) for r in rs)
         if kind == "check":
             want, windows = args.check_steps, 1
         elif copies == str(args.big_k):
@@ -560,6 +578,8 @@ def main():
     p = sub.add_parser("estimate"); p.add_argument("tsv")
     for o in ("--steps", "--reps", "--big-steps", "--check-steps", "--big-k"):
         p.add_argument(o, type=int, required=True)
+    p.add_argument("--key", action="append", default=[], help="only this configuration")
+    p.add_argument("--best", action="store_true", help="at the best throughput of the rows")
     p.set_defaults(f=cmd_estimate)
     args = ap.parse_args()
     args.f(args)
