@@ -19,14 +19,10 @@ std::array<long, 3> compare_with_one_rank(const io::SimulationSpec& spec, long s
     RunState reference;
     if (rank == 0) reference = testing::run_and_gather(spec, MPI_COMM_SELF, steps);
     const RunState parallel_run = testing::run_and_gather(spec, MPI_COMM_WORLD, steps, rebalance_at);
-    std::vector<long> result{-1, -1, 0};
-    if (rank == 0) {
-        result[0] = testing::first_particle_difference(reference, parallel_run);
-        result[1] = testing::first_contact_difference(reference, parallel_run);
-        result[2] = static_cast<long>(parallel_run.contacts.size());
-    }
-    parallel::broadcast(result, 0, MPI_COMM_WORLD);
-    return {result[0], result[1], result[2]};
+    const auto diff = testing::differences_on_root(reference, parallel_run, MPI_COMM_WORLD);
+    std::vector<long> contacts{static_cast<long>(parallel_run.contacts.size())};  // filled on rank 0
+    parallel::broadcast(contacts, 0, MPI_COMM_WORLD);
+    return {diff.particle, diff.contact, contacts[0]};
 }
 
 io::SimulationSpec settling_box(std::array<bool, 3> periodic)

@@ -119,14 +119,9 @@ TEST_CASE("An event storm across ranks conserves liquid and matches the one-rank
     CHECK_THAT(shared.kept_bridge, WithinRel(film + 8 * 0.5 * 0.5 * film / 4, 1e-13));
     if (n_ranks >= 3) CHECK(shared.owner_ranks_of_cluster >= 3);  // partners on different ranks
 
-    std::vector<long> diff{-1, -1};
-    if (rank == 0) {
-        diff[0] = testing::first_particle_difference(reference.state, shared.state);
-        diff[1] = testing::first_contact_difference(reference.state, shared.state);
-    }
-    parallel::broadcast(diff, 0, MPI_COMM_WORLD);
-    CHECK(diff[0] == -1);
-    CHECK(diff[1] == -1);
+    const auto diff = testing::differences_on_root(reference.state, shared.state, MPI_COMM_WORLD);
+    CHECK(diff.particle == -1);
+    CHECK(diff.contact == -1);
 }
 
 TEST_CASE("A bead forming twelve bridges in one step across ranks matches the one-rank run bit for bit",
@@ -142,14 +137,9 @@ TEST_CASE("A bead forming twelve bridges in one step across ranks matches the on
     // the centre (3 films) fed its partners in id order: the first ones were capped at V_max
     // only if film_centre + film_partner > V_max; all of its film went into bridges
     CHECK(shared.centre_film == 0.0);
-    std::vector<long> diff{-1, -1};
-    if (rank == 0) {
-        diff[0] = testing::first_particle_difference(reference.state, shared.state);
-        diff[1] = testing::first_contact_difference(reference.state, shared.state);
-    }
-    parallel::broadcast(diff, 0, MPI_COMM_WORLD);
-    CHECK(diff[0] == -1);
-    CHECK(diff[1] == -1);
+    const auto diff = testing::differences_on_root(reference.state, shared.state, MPI_COMM_WORLD);
+    CHECK(diff.particle == -1);
+    CHECK(diff.contact == -1);
 }
 
 TEST_CASE("A wet sheared box keeps its liquid to 1e-12 over 20000 steps and matches one rank bit for bit",
@@ -174,14 +164,9 @@ TEST_CASE("A wet sheared box keeps its liquid to 1e-12 over 20000 steps and matc
     testing::RunState reference;
     if (rank == 0) reference = run(MPI_COMM_SELF, 2000, drift_ref, bridges_ref);
     const testing::RunState shared = run(MPI_COMM_WORLD, 2000, drift, bridges);
-    std::vector<long> diff{-1, -1};
-    if (rank == 0) {
-        diff[0] = testing::first_particle_difference(reference, shared);
-        diff[1] = testing::first_contact_difference(reference, shared);
-    }
-    parallel::broadcast(diff, 0, MPI_COMM_WORLD);
-    CHECK(diff[0] == -1);
-    CHECK(diff[1] == -1);
+    const auto diff = testing::differences_on_root(reference, shared, MPI_COMM_WORLD);
+    CHECK(diff.particle == -1);
+    CHECK(diff.contact == -1);
     CHECK(bridges > 100);
 
     double long_drift = 0.0;

@@ -46,16 +46,11 @@ TEST_CASE("Sheared particles cross rank boundaries many times and lose nothing, 
     INFO("migrations: " << shared.migrations);
     if (n_ranks > 1) CHECK(shared.migrations > 560);  // on average every particle crossed at least once
 
-    std::vector<long> result{-1, -1, 0};
-    if (rank == 0) {
-        result[0] = testing::first_particle_difference(reference.state, shared.state);
-        result[1] = testing::first_contact_difference(reference.state, shared.state);
-        long with_spring = 0;
-        for (const auto& c : shared.state.contacts) with_spring += c.history.tangential_spring.squaredNorm() > 0.0;
-        result[2] = with_spring;
-    }
-    parallel::broadcast(result, 0, MPI_COMM_WORLD);
-    CHECK(result[0] == -1);
-    CHECK(result[1] == -1);
-    CHECK(result[2] > 50);  // live contacts with a loaded tangential spring were compared
+    const auto diff = testing::differences_on_root(reference.state, shared.state, MPI_COMM_WORLD);
+    CHECK(diff.particle == -1);
+    CHECK(diff.contact == -1);
+    std::vector<long> with_spring{0};
+    for (const auto& c : shared.state.contacts) with_spring[0] += c.history.tangential_spring.squaredNorm() > 0.0;
+    parallel::broadcast(with_spring, 0, MPI_COMM_WORLD);
+    CHECK(with_spring[0] > 50);  // live contacts with a loaded tangential spring were compared
 }

@@ -97,6 +97,17 @@ long first_contact_difference(const RunState& a, const RunState& b)
     return -1;
 }
 
+Differences differences_on_root(const RunState& a, const RunState& b, MPI_Comm comm)
+{
+    std::vector<long> diff{-1, -1};
+    if (parallel::rank(comm) == 0) {
+        diff[0] = first_particle_difference(a, b);
+        diff[1] = first_contact_difference(a, b);
+    }
+    parallel::broadcast(diff, 0, comm);
+    return {diff[0], diff[1]};
+}
+
 RunState run_and_gather(const io::SimulationSpec& spec, MPI_Comm comm, long steps, long rebalance_at_step)
 {
     drivers::Simulation sim(spec, comm);

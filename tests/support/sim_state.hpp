@@ -34,6 +34,13 @@ RunState gather_state(const drivers::Simulation& sim);
 long first_particle_difference(const RunState& a, const RunState& b);
 long first_contact_difference(const RunState& a, const RunState& b);
 
+/// The first differing particle and contact of `a` and `b` as compared on rank 0 of comm
+/// (where gather_state fills them), broadcast so every rank can check them; -1 = none.
+struct Differences {
+    long particle = -1, contact = -1;
+};
+Differences differences_on_root(const RunState& a, const RunState& b, MPI_Comm comm);
+
 /// Runs `steps` steps on `comm` and returns the gathered state (tests of decomposition invariance).
 RunState run_and_gather(const io::SimulationSpec& spec, MPI_Comm comm, long steps, long rebalance_at_step = -1);
 
