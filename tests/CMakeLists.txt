@@ -25,7 +25,9 @@ set_tests_properties(runner_detects_failure_on_one_rank PROPERTIES
 set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
              OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
 get_property(_all_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 300)
+# 600 s: the oversubscribed 3- and 4-rank entries took 260-280 s on a 2-core machine at load 10
+# (about a minute when idle); a deadlock still fails instead of hanging.
+set_tests_properties(${_all_tests} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 600)
 
 # ==============================================================================================
 # BEGIN tests/cli: the real executable under mpiexec (decomposition invariance, error messages)
