@@ -175,3 +175,20 @@ set_tests_properties(${_io4_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 
 # ==============================================================================================
 # END issue #4
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #5: scripts/sweep and scripts/plot (tests/cli/plot_small_run.sh, about a minute)
+# ==============================================================================================
+# Helper checks, every figure from synthetic runs (tests/cli/fake_run.py), a dry + wet sweep of
+# tests/cli/drum_tiny.toml with the real executable (skipped and resumed on a second and third
+# invocation), every PNG checked to be a non-blank PNG, and bad sweep files refused in one line.
+#   ctest --test-dir build -R plot_small_run --output-on-failure
+add_test(NAME plot_small_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_small_run.sh --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --wetdem $<TARGET_FILE:wetdem> --out ${CMAKE_BINARY_DIR}/plot_small_run)
+set_tests_properties(plot_small_run PROPERTIES
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1"
+                     TIMEOUT 600 PROCESSORS 2 PASS_REGULAR_EXPRESSION "plot_small_run.sh: OK")
+# ==============================================================================================
+# END issue #5
+# ==============================================================================================
