@@ -9,6 +9,8 @@ namespace wetdem {
 using Vec3 = Eigen::Vector3d;
 using GlobalId = std::uint64_t;  ///< particle id, unique over all ranks, stable for a whole run
 
+inline constexpr double k_pi = 3.14159265358979323846;
+
 /// v / |v|, or the zero vector when |v| == 0 (used for directions of possibly vanishing motion).
 inline Vec3 normalized_or_zero(const Vec3& v) noexcept
 {

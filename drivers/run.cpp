@@ -1,5 +1,7 @@
 #include "drivers/run.hpp"
 
+#include "drivers/observer.hpp"
+#include "drivers/run_summary.hpp"
 #include "drivers/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint.hpp"
@@ -33,11 +35,6 @@ constexpr int k_histogram_bins = 40;  ///< bins of V_b / V_max in bridge_volume_
 double wall_clock()
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-const char* law_name(const io::SimulationSpec& spec)
-{
-    return spec.contact_model == io::ContactModel::HertzMindlin ? "hertz_mindlin" : "linear";
 }
 
 /// Time per phase, the maximum over ranks, printed by rank 0.
@@ -163,7 +160,16 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     const auto csv_mode = restarting ? io::SeriesWriter::Mode::Append : io::SeriesWriter::Mode::Truncate;
     const std::vector<std::string> series_columns{
         "time", "kinetic_energy", "particles", "contacts", "steps_per_second", "imbalance", "wall_angle_deg", "rebuilds",
-        "total_liquid", "film_volume", "bridge_volume", "bridges", "mean_bridge_volume", "bridges_per_particle", "liquid_drift"};
+        "total_liquid", "film_volume", "bridge_volume", "bridges", "mean_bridge_volume", "bridges_per_particle", "liquid_drift",
+        "angle_of_repose_deg"};
+    Observer observer(sim);
+    // the angle of repose of every row, for its window mean (a restart reads those of the run it resumes)
+    std::vector<double> angle_times, angles;
+    if (restarting && rank == 0) {
+        io::SeriesColumn old = io::read_series_column(cl.out_dir + "/series.csv", "angle_of_repose_deg", sim.time());
+        angle_times = std::move(old.time);
+        angles = std::move(old.values);
+    }
     io::SeriesWriter series(comm, cl.out_dir + "/series.csv", series_columns, csv_mode);
     const std::string series_h5 = cl.out_dir + "/series.h5";
     const double resume_time = sim.time();
@@ -189,11 +195,13 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     const double total_particles = parallel::allreduce(n_particles, parallel::Op::Sum, comm);
 
     OutputCost cost;
-    auto write_snapshot = [&]() {
+    auto write_snapshot = [&](const ParticleFlow& flow) {
         const double t0 = wall_clock();
         io::SnapshotInfo info{sim.step(), sim.time(), spec.time.dt, sim.wall_angle(), spec.case_text};
         const std::int64_t index = sim.step() / snapshot_every;
-        snapshots.write(index, sim.snapshot_particles(), sim.snapshot_contacts(), info);
+        std::vector<io::SnapshotParticle> rows = sim.snapshot_particles();
+        Observer::fill_snapshot(rows, flow);
+        snapshots.write(index, rows, sim.snapshot_contacts(), info);
         cost.snapshot_seconds += wall_clock() - t0;
         ++cost.snapshots;
         if (rank == 0) cost.snapshot_bytes = file_size(cl.out_dir + "/" + io::SnapshotSeries::file_name(index));
@@ -218,11 +226,15 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         const physics::LiquidTally liquid = sim.total_liquid();
         drift = sim.liquid_drift();
         const double bridges = static_cast<double>(liquid.bridge_count);
+        const double angle = observer.angle_of_repose(sim);
+        angle_times.push_back(sim.time());
+        angles.push_back(angle);
         const std::vector<double> row{sim.time(), sim.total_kinetic_energy(), total_particles,
                                       static_cast<double>(sim.total_contacts()), steps_per_second, imbalance,
-                                      sim.wall_angle() * 180.0 / 3.14159265358979323846, static_cast<double>(sim.rebuilds()),
+                                      sim.wall_angle() * 180.0 / k_pi, static_cast<double>(sim.rebuilds()),
                                       liquid.total(), liquid.film, liquid.bridges, bridges,
-                                      bridges > 0 ? liquid.bridges / bridges : 0.0, 2.0 * bridges / total_particles, drift};
+                                      bridges > 0 ? liquid.bridges / bridges : 0.0, 2.0 * bridges / total_particles, drift,
+                                      angle};
         series.write_row(row);
         series_table.write_row(row);
         if (histogram) {
@@ -233,9 +245,18 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         }
         return imbalance;
     };
-    if (!restarting) {  // a restart's first row and snapshot were written by the run it resumes
+    // the snapshots and the map samples share the per-particle observables of their step
+    auto observe = [&]() {
+        const bool snapshot_due = snapshot_every > 0 && sim.step() % snapshot_every == 0;
+        const bool map_due = observer.map_sample_due(sim);
+        if (!snapshot_due && !map_due) return;
+        const ParticleFlow flow = observer.particle_flow(sim);
+        if (map_due) observer.sample_maps(sim, flow);
+        if (snapshot_due) write_snapshot(flow);
+    };
+    if (!restarting) {  // a restart's first row, snapshot and map sample were written by the run it resumes
         write_row(0.0);
-        if (snapshot_every > 0) write_snapshot();
+        observe();
     }
     StopSignals stop_signals;
     sim.watch_stop_flag(&g_stop_signal);
@@ -257,7 +278,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
             last_row_wall = now;
             last_row_step = sim.step();
         }
-        if (snapshot_every > 0 && sim.step() % snapshot_every == 0) write_snapshot();
+        observe();
         if (checkpoint_every > 0 && sim.step() % checkpoint_every == 0 && sim.step() != n_steps) write_checkpoint();
         progress.update({sim.time(), static_cast<double>(n_steps) * spec.time.dt, sim.step(), imbalance, drift});
         sim.timer().mark(Phase::Output);
@@ -279,36 +300,21 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     }
 
     io::write_final_csv(sim.particles(), comm, cl.out_dir + "/final.csv");
-    const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
     const double steps_run = static_cast<double>(sim.step() - start_step);
-    const double pss = total_particles * steps_run / std::max(wall_seconds, 1e-9);
-    const physics::LiquidTally liquid = sim.total_liquid();
-    const std::vector<io::SummaryEntry> summary{
-        {"scenario", spec.scenario == io::Scenario::Drum ? "drum" : "box"},
-        {"contact_model", law_name(spec)},
-        {"ranks", parallel::size(comm)},
-        {"particles", static_cast<std::int64_t>(total_particles)},
-        {"steps", sim.step()},
-        {"dt", spec.time.dt},
-        {"simulated_time", sim.time()},
-        {"wall_seconds", wall_seconds},
-        {"particle_steps_per_second", pss},
-        {"kinetic_energy", sim.total_kinetic_energy()},
-        {"contacts", sim.total_contacts()},
-        {"rebuilds", sim.rebuilds()},
-        {"rebalances", sim.rebalances()},
-        {"imbalance", imbalance},
-        {"halo_bytes_per_step", halo_bytes},
-        {"wall_angle_deg", sim.wall_angle() * 180.0 / 3.14159265358979323846},
-        {"liquid", sim.wet()},
-        {"liquid_initial", sim.initial_liquid()},
-        {"liquid_final", liquid.total()},
-        {"liquid_relative_drift", sim.liquid_drift()},
-        {"film_volume", liquid.film},
-        {"bridge_volume", liquid.bridges},
-        {"bridges", liquid.bridge_count},
-        {"mean_bridge_volume", liquid.bridge_count > 0 ? liquid.bridges / static_cast<double>(liquid.bridge_count) : 0.0},
-    };
+    RunFigures figures;
+    figures.total_particles = total_particles;
+    figures.wall_seconds = wall_seconds;
+    figures.particle_steps_per_second = total_particles * steps_run / std::max(wall_seconds, 1e-9);
+    figures.imbalance = imbalance;
+    {  // rank 0 holds the rows of a resumed run
+        const WindowStats w = window_stats(angle_times, angles, observer.angle_window_start());
+        std::vector<double> stats{w.mean, w.std, static_cast<double>(w.samples)};
+        parallel::broadcast(stats, 0, comm);
+        figures.angle = {stats[0], stats[1], static_cast<std::int64_t>(stats[2])};
+    }
+    if (observer.has_maps()) observer.write_maps(sim, cl.out_dir + "/maps.h5");
+    const std::vector<io::SummaryEntry> summary = run_summary(sim, observer, figures);
+    const double pss = figures.particle_steps_per_second;
     io::write_summary_json(comm, cl.out_dir + "/summary.json", summary);
     if (rank == 0)
         std::printf("wetdem: %lld steps of %lld particles on %d ranks in %.2f s: %.3e particle-steps/s; output in %s\n",

@@ -13,7 +13,6 @@ namespace wetdem::drivers {
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
 
 /// How far a sphere may start inside a wall, as a fraction of its radius.
 constexpr double k_max_initial_wall_overlap = 0.1;

@@ -19,7 +19,6 @@
 namespace wetdem::drivers {
 
 namespace {
-constexpr double k_pi = 3.14159265358979323846;
 }
 
 std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
@@ -319,9 +318,28 @@ std::vector<std::int64_t> Simulation::bridge_volume_histogram(int bins) const
     return counts;
 }
 
-std::vector<double> Simulation::liquid_per_particle() const
+physics::ParticleLiquid Simulation::liquid_per_particle() const
 {
     return physics::liquid_per_particle(store_, list_, pair_history_);
+}
+
+double Simulation::mean_bridge_force() const
+{
+    std::vector<double> sum_and_count{0.0, 0.0};
+    if (liquid_) {
+        for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+            const ContactHistory& h = pair_history_[p];
+            const std::uint32_t i = list_.first[p], j = list_.second[p];
+            if (!h.wet || store_.is_ghost(i)) continue;
+            const double separation =
+                grid_.minimum_image(store_.x[j] - store_.x[i]).norm() - store_.radius[i] - store_.radius[j];
+            const double R = physics::bridge_radius(store_.radius[i], store_.radius[j]);
+            sum_and_count[0] += physics::capillary_force(*liquid_, R, h.bridge_volume(), separation);
+            sum_and_count[1] += 1.0;
+        }
+    }
+    parallel::allreduce(sum_and_count, parallel::Op::Sum, comm_);
+    return sum_and_count[1] > 0.0 ? sum_and_count[0] / sum_and_count[1] : 0.0;
 }
 
 void Simulation::liquid_events()
@@ -546,7 +564,7 @@ io::CheckpointState Simulation::checkpoint_state() const
 
 std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
 {
-    const std::vector<double> liquid = liquid_per_particle();
+    const std::vector<double> liquid = liquid_per_particle().liquid;
     std::vector<io::SnapshotParticle> out(store_.num_owned());
     for (std::size_t i = 0; i < out.size(); ++i) {
         io::SnapshotParticle& r = out[i];

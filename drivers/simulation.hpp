@@ -111,8 +111,12 @@ public:
     /// Counts of bridges by V_b / V_max in `bins` equal bins over [0, 1], each bridge once
     /// over all ranks. Collective.
     [[nodiscard]] std::vector<std::int64_t> bridge_volume_histogram(int bins) const;
-    /// Film plus own bridge shares of each owned particle (same order as the store), m^3.
-    [[nodiscard]] std::vector<double> liquid_per_particle() const;
+    /// Liquid (film + half of each bridge) and bridge count of each owned particle, in store
+    /// order (physics::liquid_per_particle).
+    [[nodiscard]] physics::ParticleLiquid liquid_per_particle() const;
+    /// Mean magnitude of the capillary force over the live particle-particle bridges, N (0
+    /// without bridges). Collective.
+    [[nodiscard]] double mean_bridge_force() const;
 
     /// History of the contact between two particles, if this rank lists the pair.
     [[nodiscard]] std::optional<ContactHistory> contact_history(GlobalId a, GlobalId b) const;
@@ -126,7 +130,8 @@ public:
     /// The case fields are left to the caller.
     [[nodiscard]] io::CheckpointState checkpoint_state() const;
 
-    /// Snapshot rows of the owned particles (liquid: liquid_per_particle()).
+    /// Snapshot rows of the owned particles (liquid: liquid_per_particle(); the flow fields are
+    /// left to drivers/observer.hpp).
     [[nodiscard]] std::vector<io::SnapshotParticle> snapshot_particles() const;
     /// Snapshot rows of the touching or bridged pairs whose lower-gid particle is owned; the
     /// normal force is the pair force of the last step along the centre line (> 0 repulsive).

@@ -25,7 +25,6 @@ using TomlValue = toml::value;
 using TomlTable = toml::value::table_type;
 
 constexpr double k_inf = std::numeric_limits<double>::infinity();
-constexpr double k_pi = 3.14159265358979323846;
 constexpr const char* k_override_origin = "--set ";  // file name given to the parser of each override
 
 /// Shortest text that reads back as the same double.
@@ -366,6 +365,13 @@ std::vector<KeyEntry> build_key_table()
         number_key("output.progress_interval", k_non_negative, member(&S::output, &OutputSpec::progress_interval)),
         number_key("output.snapshot_interval", k_non_negative, member(&S::output, &OutputSpec::snapshot_interval)),
         integer_key("output.checkpoint_interval", 0, member(&S::output, &OutputSpec::checkpoint_interval)),
+
+        number_key("observables.bin_size", k_non_negative, member(&S::observables, &ObservablesSpec::bin_size)),
+        number_key("observables.temperature_radius", k_positive,
+                   member(&S::observables, &ObservablesSpec::temperature_radius)),
+        number_key("observables.angle_window", k_half_open_unit, member(&S::observables, &ObservablesSpec::angle_window)),
+        number_key("observables.map_window", k_non_negative, member(&S::observables, &ObservablesSpec::map_window)),
+        number_key("observables.map_interval", k_non_negative, member(&S::observables, &ObservablesSpec::map_interval)),
     };
     for (std::size_t w = 0; w < 6; ++w)
         t.push_back(vec3_key(std::string("box.wall_velocity.") + k_wall_names[w],

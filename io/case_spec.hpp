@@ -105,6 +105,24 @@ struct OutputSpec {           // [output]
     std::int64_t checkpoint_interval = 0;
 };
 
+/// What is measured from the bed ([observables]; see drivers/observer.hpp).
+struct ObservablesSpec {
+    /// Edge of the square bins of the cross-section maps and the angle of repose, m; 0 = one
+    /// particle diameter (`observables.bin_size`).
+    double bin_size = 0.0;
+    /// phi_av of the granular temperature averages over particles within this many radii of the
+    /// particle (`observables.temperature_radius`).
+    double temperature_radius = 3.0;
+    /// Fraction of the run, at its end, over which the angle of repose is averaged in
+    /// summary.json (`observables.angle_window`; the paper: the last 6 of 10 s).
+    double angle_window = 0.6;
+    /// Simulated seconds at the end of the run averaged in maps.h5 (`observables.map_window`).
+    double map_window = 0.3;
+    /// Simulated seconds between map samples inside that window (`observables.map_interval`);
+    /// 0 = time.output_interval.
+    double map_interval = 0.0;
+};
+
 /// Upper bound on dt / t_Rayleigh (Hertz-Mindlin) and on dt / t_c (linear law); larger is refused.
 constexpr double k_max_dt_fraction = 0.2;
 
@@ -122,6 +140,7 @@ struct SimulationSpec {
     NeighborSpec neighbor;
     ParallelSpec parallel;
     OutputSpec output;
+    ObservablesSpec observables;
     std::string case_text;                    ///< the case file as read (plus --set lines), for provenance
     std::string case_dir;                     ///< directory of the case file (csv paths are relative to it)
 };

@@ -74,6 +74,15 @@ SnapshotCounts write_snapshot(const std::string& path, const std::vector<Snapsho
         h5::write_rows(g.get(), "radius", prow, {}, column(p, offsetof(SnapshotParticle, radius), 1).data(), "m", comm, status);
         h5::write_rows(g.get(), "film", prow, {}, column(p, offsetof(SnapshotParticle, film), 1).data(), "m^3", comm, status);
         h5::write_rows(g.get(), "liquid", prow, {}, column(p, offsetof(SnapshotParticle, liquid), 1).data(), "m^3", comm, status);
+        h5::write_rows(g.get(), "flow_velocity", prow, vec, column(p, offsetof(SnapshotParticle, flow_velocity), 3).data(),
+                       "m/s", comm, status);
+        h5::write_rows(g.get(), "flow_speed", prow, {}, column(p, offsetof(SnapshotParticle, flow_speed), 1).data(), "m/s",
+                       comm, status);
+        h5::write_rows(g.get(), "granular_temperature", prow, {},
+                       column(p, offsetof(SnapshotParticle, granular_temperature), 1).data(), "m^2/s^2", comm, status);
+        std::vector<std::int64_t> bridges(p.size());
+        for (std::size_t k = 0; k < p.size(); ++k) bridges[k] = p[k].bridges;
+        h5::write_rows(g.get(), "bridges", prow, {}, bridges.data(), "", comm, status);
         h5::write_rows(g.get(), "vertex", prow, {}, vertex.data(), "", comm, status);
     }
     {

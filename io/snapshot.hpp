@@ -12,7 +12,11 @@
 //   /particles/position    (N, 3) m            /particles/velocity          (N, 3) m/s
 //   /particles/angular_velocity (N, 3) rad/s   /particles/force             (N, 3) N
 //   /particles/radius      (N)    m            /particles/film              (N)    m^3
-//   /particles/liquid      (N)    m^3, film + the particle's shares of its bridges
+//   /particles/liquid      (N)    m^3, film + half of each of its bridges (+ its wall bridges)
+//   /particles/bridges     (N)    int64, its particle-particle liquid bridges
+//   /particles/flow_velocity (N, 3) m/s, phi = v - Omega x x (drum frame; Omega = 0 for a box)
+//   /particles/flow_speed  (N)    m/s, |phi|
+//   /particles/granular_temperature (N) m^2/s^2, 1/2 |phi - phi_av|^2 (physics/granular_temperature.hpp)
 //   /particles/vertex      (N)    int64 0..N-1, the XDMF Polyvertex connectivity
 //   /contacts/ids          (M, 2) int64, lower id first, sorted; every contact once (touching or bridged)
 //   /contacts/overlap      (M)    m, r_i + r_j - distance (negative: a gap spanned by a bridge)
@@ -40,6 +44,10 @@ struct SnapshotParticle {
     double radius = 0.0;
     double film = 0.0;
     double liquid = 0.0;
+    double flow_velocity[3] = {0, 0, 0};
+    double flow_speed = 0.0;
+    double granular_temperature = 0.0;
+    std::int64_t bridges = 0;
 };
 
 /// One contact row (each contact given by one rank only).
@@ -59,7 +67,7 @@ struct SnapshotInfo {
     std::string case_text;
 };
 
-inline constexpr std::int64_t k_snapshot_format_version = 1;
+inline constexpr std::int64_t k_snapshot_format_version = 2;  ///< 2: flow fields and bridges added
 
 /// Writes one snapshot file collectively. Returns the global particle and contact counts.
 /// \throws OutputError on every rank when the file cannot be written.

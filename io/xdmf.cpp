@@ -32,6 +32,10 @@ constexpr FieldEntry k_fields[] = {
     {"radius", "radius", "Scalar", 1, "Float"},
     {"film", "film", "Scalar", 1, "Float"},
     {"liquid", "liquid", "Scalar", 1, "Float"},
+    {"bridges", "bridges", "Scalar", 1, "Int"},
+    {"flow_velocity", "flow_velocity", "Vector", 3, "Float"},
+    {"flow_speed", "flow_speed", "Scalar", 1, "Float"},
+    {"granular_temperature", "granular_temperature", "Scalar", 1, "Float"},
 };
 
 std::string dims(std::uint64_t n, int components)

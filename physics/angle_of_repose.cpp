@@ -17,14 +17,13 @@ CrossSection CrossSection::for_drum(double drum_radius, double drum_width, doubl
 
 std::vector<std::int64_t> bin_solid_volume(const ParticleStore& s, const CrossSection& c)
 {
-    constexpr double pi = 3.14159265358979323846;
     std::vector<std::int64_t> volume(static_cast<std::size_t>(c.num_bins()), 0);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         const int ix = static_cast<int>(std::floor((s.x[i].x() - c.x_lo) / c.bin));
         const int iz = static_cast<int>(std::floor((s.x[i].z() - c.z_lo) / c.bin));
         if (ix < 0 || ix >= c.nx || iz < 0 || iz >= c.nz) continue;
         const double r = s.radius[i];
-        volume[static_cast<std::size_t>(iz) * c.nx + ix] += std::llround(4.0 / 3.0 * pi * r * r * r / k_volume_quantum);
+        volume[static_cast<std::size_t>(iz) * c.nx + ix] += std::llround(4.0 / 3.0 * k_pi * r * r * r / k_volume_quantum);
     }
     return volume;
 }
@@ -37,7 +36,7 @@ std::vector<double> solid_fraction(const std::vector<std::int64_t>& volume, cons
     return phi;
 }
 
-SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& c)
+SurfacePoints free_surface_points(const std::vector<double>& phi, const CrossSection& c)
 {
     auto at = [&](int ix, int iz) { return phi[static_cast<std::size_t>(iz) * c.nx + ix]; };
     // bulk solid fraction: median over columns of their densest bin
@@ -47,27 +46,35 @@ SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& 
         for (int iz = 0; iz < c.nz; ++iz) m = std::max(m, at(ix, iz));
         if (m > 0.0) column_max.push_back(m);
     }
-    SurfaceFit fit;
-    if (column_max.size() < 3) return fit;
+    SurfacePoints surface;
+    if (column_max.size() < 3) return surface;
     std::nth_element(column_max.begin(), column_max.begin() + column_max.size() / 2, column_max.end());
     const double threshold = 0.5 * column_max[column_max.size() / 2];
 
     // surface height per column, scanning down from the top
-    std::vector<double> xs, zs;
     for (int ix = 0; ix < c.nx; ++ix) {
         for (int iz = c.nz - 1; iz >= 0; --iz) {
-            if (at(ix, iz) < threshold) continue;
+            if (!(at(ix, iz) >= threshold)) continue;
             const double z_here = c.z_lo + (iz + 0.5) * c.bin;
             double z = z_here;
             if (iz + 1 < c.nz) {  // interpolate phi between this bin and the one above
                 const double above = at(ix, iz + 1), here = at(ix, iz);
                 z = z_here + c.bin * (here - threshold) / (here - above);
             }
-            xs.push_back(c.x_lo + (ix + 0.5) * c.bin);
-            zs.push_back(z);
+            surface.x.push_back(c.x_lo + (ix + 0.5) * c.bin);
+            surface.z.push_back(z);
             break;
         }
     }
+    return surface;
+}
+
+SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& c)
+{
+    const SurfacePoints surface = free_surface_points(phi, c);
+    const std::vector<double>& xs = surface.x;
+    const std::vector<double>& zs = surface.z;
+    SurfaceFit fit;
     if (xs.size() < 3) return fit;
     // the central half of the surface's extent
     const double x_min = xs.front(), x_max = xs.back();
@@ -84,7 +91,7 @@ SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& 
     const double denominator = n * sxx - sx * sx;
     if (n < 3.0 || !(denominator > 0.0)) return fit;
     fit.slope = (n * sxz - sx * sz) / denominator;
-    fit.angle_deg = std::atan(std::abs(fit.slope)) * 180.0 / 3.14159265358979323846;
+    fit.angle_deg = std::atan(std::abs(fit.slope)) * 180.0 / k_pi;
     fit.points = static_cast<int>(n);
     fit.valid = true;
     return fit;

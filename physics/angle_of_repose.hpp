@@ -46,6 +46,13 @@ struct SurfaceFit {
     int points = 0;          ///< surface points used in the fit
 };
 
+/// Free-surface points of a solid-fraction map (step 2), one per column that holds the bed,
+/// ordered by x: the bin-centre x and the interpolated surface height z, m.
+struct SurfacePoints {
+    std::vector<double> x, z;
+};
+[[nodiscard]] SurfacePoints free_surface_points(const std::vector<double>& phi, const CrossSection& section);
+
 /// Steps 2 and 3 on a solid-fraction map.
 [[nodiscard]] SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& section);
 

@@ -15,6 +15,8 @@
 // Refs: C. D. Willett et al., Langmuir 16 (2000) 9396, doi:10.1021/la000657y;
 //       R. Mani, D. Kadau, H. J. Herrmann, Granular Matter 15 (2013) 447, doi:10.1007/s10035-013-0408-x;
 //       G. Lian, C. Thornton, M. J. Adams, J. Colloid Interface Sci. 161 (1993) 138.
+#include "core/vec3.hpp"
+
 #include <cmath>
 
 namespace wetdem::physics {
@@ -63,7 +65,7 @@ struct LiquidBridgeParams {
                                             double separation) noexcept
 {
     if (!(volume > 0.0)) return 0.0;
-    const double f_max = 2.0 * 3.14159265358979323846 * R * p.sigma_cos_theta;
+    const double f_max = 2.0 * k_pi * R * p.sigma_cos_theta;
     if (separation <= 0.0) return f_max;
     const double s = separation * std::sqrt(R / volume);
     return f_max / (1.0 + 1.05 * s + 2.5 * s * s);

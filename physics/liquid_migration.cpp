@@ -175,16 +175,21 @@ LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const
     return t;
 }
 
-std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborList& list,
-                                        const std::vector<ContactHistory>& history)
+ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history)
 {
-    std::vector<double> liquid(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
+    ParticleLiquid out;
+    out.liquid.assign(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
+    out.bridges.assign(s.num_owned(), 0);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e)
-            liquid[i] += e->is_first ? history[e->pair].share_first : history[e->pair].share_second;
-        for (const WallHistory& w : s.wall_history[i]) liquid[i] += w.share_first;
+        for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e) {
+            const ContactHistory& h = history[e->pair];
+            if (!h.wet) continue;
+            out.liquid[i] += 0.5 * h.bridge_volume();
+            ++out.bridges[i];
+        }
+        for (const WallHistory& w : s.wall_history[i]) out.liquid[i] += w.share_first;
     }
-    return liquid;
+    return out;
 }
 
 }  // namespace wetdem::physics

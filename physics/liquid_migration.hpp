@@ -84,8 +84,15 @@ struct LiquidTally {
 [[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
                                        const std::vector<ContactHistory>& history) noexcept;
 
-/// Liquid of each owned particle: its film plus its shares of its bridges (walls included), m^3.
-[[nodiscard]] std::vector<double> liquid_per_particle(const ParticleStore& s, const NeighborList& list,
-                                                      const std::vector<ContactHistory>& history);
+/// Liquid held by each owned particle, the observable of the reference paper's Fig. 7D: its film
+/// plus half of each of its particle-particle bridges plus the whole of its wall bridges, m^3
+/// (summed over all particles this is the total liquid); and the number of its particle-particle
+/// bridges.
+struct ParticleLiquid {
+    std::vector<double> liquid;
+    std::vector<int> bridges;
+};
+[[nodiscard]] ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list,
+                                                 const std::vector<ContactHistory>& history);
 
 }  // namespace wetdem::physics

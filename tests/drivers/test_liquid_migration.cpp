@@ -19,7 +19,6 @@ using testing::k_bead_volume;
 namespace {
 
 constexpr double r = 1.25e-3;
-constexpr double k_pi = 3.14159265358979323846;
 const double v_max = 0.6 * r * r * r;  // beta R^3 with R = r for equal beads
 const double theta = 20.0 * k_pi / 180.0;
 

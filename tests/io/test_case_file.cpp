@@ -16,7 +16,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
 
 /// The CaseError text of loading `text` (with overrides), or "(accepted)".
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {})
@@ -404,7 +403,7 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 64);  // 62 + output.snapshot_interval, output.checkpoint_interval (issue #4)
+    CHECK(keys.size() == 69);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
     for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }

@@ -180,7 +180,9 @@ TEST_CASE("The XDMF text is a temporal collection of Polyvertex grids, one per s
     CHECK(count_of(x, "TopologyType=\"Polyvertex\"") == 2);
     CHECK(count_of(x, "<Time Value=") == 2);
     CHECK_THAT(x, Contains("<Time Value=\"0.01\"/>"));
-    CHECK(count_of(x, "Center=\"Node\"") == 2 * 7);
+    CHECK(count_of(x, "Center=\"Node\"") == 2 * 11);  // id, velocity, angular velocity, force, radius, film, liquid,
+                                                       // bridges, flow velocity, flow speed, granular temperature
+    CHECK_THAT(x, Contains("snapshot_000001.h5:/particles/granular_temperature"));
     CHECK_THAT(x, Contains("snapshot_000001.h5:/particles/velocity"));
 
     const test::TempDir dir;

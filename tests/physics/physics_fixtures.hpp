@@ -15,7 +15,6 @@
 
 namespace wetdem::physics::testing {
 
-constexpr double k_pi = 3.14159265358979323846;
 constexpr double k_radius = 1.25e-3;   // m
 constexpr double k_density = 2500.0;   // kg/m^3
 constexpr double k_youngs = 63e6;      // Pa

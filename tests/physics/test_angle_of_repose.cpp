@@ -11,7 +11,6 @@ using namespace wetdem::physics;
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
 
 /// A close-packed-ish bed: a simple cubic lattice of beads (spacing d) inside the drum of radius
 /// R and width w, kept where z < tan(alpha) x + offset.

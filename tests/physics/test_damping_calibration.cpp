@@ -1,5 +1,6 @@
 // Calibration of the damping of the clipped normal laws (physics/damping_calibration.hpp) and the
 // material helpers (physics/material.hpp).
+#include "core/vec3.hpp"
 #include "physics/damping_calibration.hpp"
 #include "physics/material.hpp"
 
@@ -10,12 +11,12 @@
 #include <stdexcept>
 
 using namespace wetdem::physics;
+using wetdem::k_pi;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
 
-constexpr double k_pi = 3.14159265358979323846;
 
 // Closed form for the clipped linear law, zeta < 1/sqrt(2) (Schwager & Poschel 2007): the force
 // vanishes at omega_d t = pi - atan(2 zeta omega_d / (1 - 2 zeta^2)), where x' = -exp(-zeta t),

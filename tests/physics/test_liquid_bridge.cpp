@@ -8,10 +8,10 @@
 #include <cmath>
 
 using namespace wetdem::physics;
+using wetdem::k_pi;
 using Catch::Matchers::WithinRel;
 
 namespace {
-constexpr double k_pi = 3.14159265358979323846;
 }
 
 TEST_CASE("The capillary force follows the Willett formula at five separations", "[physics][liquid]")

@@ -73,6 +73,6 @@ io::SimulationSpec sheared_box_spec(bool wet);
 std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec);
 
 /// Volume of one bead of the paper, m^3.
-constexpr double k_bead_volume = 4.0 / 3.0 * 3.14159265358979323846 * 1.25e-3 * 1.25e-3 * 1.25e-3;
+constexpr double k_bead_volume = 4.0 / 3.0 * k_pi * 1.25e-3 * 1.25e-3 * 1.25e-3;
 
 }  // namespace wetdem::testing

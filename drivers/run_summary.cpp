@@ -1,0 +1,74 @@
+#include "drivers/run_summary.hpp"
+
+#include "parallel/comm.hpp"
+#include "physics/dimensionless.hpp"
+#include "physics/liquid_bridge.hpp"
+
+#include <cmath>
+
+namespace wetdem::drivers {
+
+std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer& observer, const RunFigures& f)
+{
+    const io::SimulationSpec& spec = sim.spec();
+    const MPI_Comm comm = sim.comm();
+    const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
+    const physics::LiquidTally liquid = sim.total_liquid();
+    const double g = spec.gravity.norm();
+    const double omega = 2.0 * k_pi * spec.drum.rpm / 60.0;
+    const double sigma_cos_theta = spec.liquid.surface_tension * std::cos(spec.liquid.contact_angle_deg * k_pi / 180.0);
+    const double r = spec.particle.radius;
+    const bool wet = sim.wet();
+    const bool drum = spec.scenario == io::Scenario::Drum;
+    return {
+        {"scenario", drum ? "drum" : "box"},
+        {"contact_model", spec.contact_model == io::ContactModel::HertzMindlin ? "hertz_mindlin" : "linear"},
+        {"ranks", parallel::size(comm)},
+        {"particles", static_cast<std::int64_t>(f.total_particles)},
+        {"steps", sim.step()},
+        {"dt", spec.time.dt},
+        {"simulated_time", sim.time()},
+        {"wall_seconds", f.wall_seconds},
+        {"particle_steps_per_second", f.particle_steps_per_second},
+        {"kinetic_energy", sim.total_kinetic_energy()},
+        {"contacts", sim.total_contacts()},
+        {"rebuilds", sim.rebuilds()},
+        {"rebalances", sim.rebalances()},
+        {"imbalance", f.imbalance},
+        {"halo_bytes_per_step", halo_bytes},
+        {"wall_angle_deg", sim.wall_angle() * 180.0 / k_pi},
+        // the case
+        {"rpm", drum ? spec.drum.rpm : 0.0},
+        {"drum_radius", drum ? spec.drum.radius : 0.0},
+        {"drum_width", drum ? spec.drum.width : 0.0},
+        {"particle_radius", r},
+        {"froude", drum && g > 0.0 ? physics::froude_number(omega, spec.drum.radius, g) : 0.0},
+        {"bond", wet && g > 0.0 ? physics::bond_number(sigma_cos_theta, r, spec.particle.density, g) : 0.0},
+        {"capillary_force_N", wet ? physics::capillary_force_scale(sigma_cos_theta, r) : 0.0},
+        {"surface_tension", spec.liquid.surface_tension},
+        {"contact_angle_deg", spec.liquid.contact_angle_deg},
+        {"beta", spec.liquid.beta},
+        {"distribution_coefficient", spec.liquid.distribution_coefficient},
+        // V_max of a pair of beads of the case radius
+        {"bridge_max_volume", wet ? physics::bridge_max_volume(*sim.liquid_params(), physics::bridge_radius(r, r)) : 0.0},
+        // liquid
+        {"liquid", wet},
+        {"liquid_initial", sim.initial_liquid()},
+        {"liquid_final", liquid.total()},
+        {"liquid_relative_drift", sim.liquid_drift()},
+        {"film_volume", liquid.film},
+        {"bridge_volume", liquid.bridges},
+        {"bridges", liquid.bridge_count},
+        {"mean_bridge_volume", liquid.bridge_count > 0 ? liquid.bridges / static_cast<double>(liquid.bridge_count) : 0.0},
+        {"mean_bridge_force_N", sim.mean_bridge_force()},
+        // observables
+        {"angle_of_repose_deg", f.angle.mean},
+        {"angle_of_repose_std_deg", f.angle.std},
+        {"angle_window_start", observer.angle_window_start()},
+        {"angle_samples", f.angle.samples},
+        {"map_window_start", observer.map_window_start()},
+        {"map_samples", observer.maps() ? observer.maps()->samples() : std::int64_t{0}},
+    };
+}
+
+}  // namespace wetdem::drivers
