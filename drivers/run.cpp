@@ -148,6 +148,18 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     if (checkpoint) sim_holder.emplace(spec, *checkpoint, comm);
     else sim_holder.emplace(spec, comm);
     Simulation& sim = *sim_holder;
+    std::vector<std::int64_t> restored_map_sums;  // the maps sampled before the checkpoint
+    std::int64_t restored_map_samples = 0;
+    std::vector<double> angle_times, angles;      // the angle of repose of every series row
+    if (checkpoint) {
+        restored_map_sums = std::move(checkpoint->map_sums);
+        restored_map_samples = checkpoint->map_samples;
+        parallel::broadcast(checkpoint->angle_series, 0, comm);  // read on rank 0; every rank keeps all rows
+        for (std::size_t k = 0; k + 1 < checkpoint->angle_series.size(); k += 2) {
+            angle_times.push_back(checkpoint->angle_series[k]);
+            angles.push_back(checkpoint->angle_series[k + 1]);
+        }
+    }
     checkpoint.reset();  // its particles now live in the simulation
     const std::int64_t start_step = sim.step();
 
@@ -163,13 +175,13 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         "total_liquid", "film_volume", "bridge_volume", "bridges", "mean_bridge_volume", "bridges_per_particle", "liquid_drift",
         "angle_of_repose_deg"};
     Observer observer(sim);
-    // the angle of repose of every row, for its window mean (a restart reads those of the run it resumes)
-    std::vector<double> angle_times, angles;
-    if (restarting && rank == 0) {
-        io::SeriesColumn old = io::read_series_column(cl.out_dir + "/series.csv", "angle_of_repose_deg", sim.time());
-        angle_times = std::move(old.time);
-        angles = std::move(old.values);
+    if (restarting && observer.maps() && !restored_map_sums.empty()) {
+        if (restored_map_sums.size() != observer.maps()->sums().size())
+            throw io::CaseError("--restart " + cl.restart + ": the checkpoint's maps have other bins (observables.bin_size "
+                                "cannot change at a restart)");
+        observer.maps()->restore(std::move(restored_map_sums), restored_map_samples);
     }
+
     io::SeriesWriter series(comm, cl.out_dir + "/series.csv", series_columns, csv_mode);
     const std::string series_h5 = cl.out_dir + "/series.h5";
     const double resume_time = sim.time();
@@ -213,6 +225,15 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         const double t0 = wall_clock();
         io::CheckpointState state = sim.checkpoint_state();
         state.overrides = overrides;
+        if (const physics::MapAccumulator* maps = observer.maps()) {
+            state.map_sums = maps->sums();
+            parallel::allreduce(state.map_sums, parallel::Op::Sum, comm);
+            state.map_samples = maps->samples();
+        }
+        for (std::size_t k = 0; k < angles.size(); ++k) {  // the same rows on every rank; rank 0's are written
+            state.angle_series.push_back(angle_times[k]);
+            state.angle_series.push_back(angles[k]);
+        }
         last_checkpoint = checkpoints.write(state);
         last_checkpoint_step = sim.step();
         cost.checkpoint_seconds += wall_clock() - t0;
@@ -306,12 +327,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     figures.wall_seconds = wall_seconds;
     figures.particle_steps_per_second = total_particles * steps_run / std::max(wall_seconds, 1e-9);
     figures.imbalance = imbalance;
-    {  // rank 0 holds the rows of a resumed run
-        const WindowStats w = window_stats(angle_times, angles, observer.angle_window_start());
-        std::vector<double> stats{w.mean, w.std, static_cast<double>(w.samples)};
-        parallel::broadcast(stats, 0, comm);
-        figures.angle = {stats[0], stats[1], static_cast<std::int64_t>(stats[2])};
-    }
+    figures.angle = window_stats(angle_times, angles, observer.angle_window_start());
     if (observer.has_maps()) observer.write_maps(sim, cl.out_dir + "/maps.h5");
     const std::vector<io::SummaryEntry> summary = run_summary(sim, observer, figures);
     const double pss = figures.particle_steps_per_second;

@@ -117,6 +117,13 @@ struct HistoryColumns {
 };
 
 /// Writes (or reads) the history datasets of a group; `per_row` histories per row (walls: 6).
+/// All `total` rows on rank 0, none elsewhere (data that rank 0 holds for the whole run).
+RowBlock rows_on_root(std::uint64_t total, MPI_Comm comm)
+{
+    const bool root_rank = parallel::rank(comm) == 0;
+    return RowBlock{root_rank ? 0 : total, root_rank ? total : 0, total};
+}
+
 void write_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& shape, const HistoryColumns& c, MPI_Comm comm,
                      h5::H5Status& status)
 {
@@ -371,6 +378,16 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         h5::write_rows(g.get(), "ids", cb, {2}, ids.data(), "", comm, status);
         write_histories(g.get(), cb, {}, hist, comm, status);
     }
+    {
+        h5::Handle g = h5::create_group(root, "observables", status);
+        if (!state.map_sums.empty()) {
+            h5::write_attribute(g.get(), "samples", state.map_samples, status);
+            h5::write_rows(g.get(), "map_sums", rows_on_root(state.map_sums.size(), comm), {}, state.map_sums.data(), "", comm,
+                           status);
+        }
+        h5::write_rows(g.get(), "angle_of_repose", rows_on_root(state.angle_series.size() / 2, comm), {2},
+                       state.angle_series.data(), "s, deg", comm, status);
+    }
     status.check(file.close(), "closing the file");
     status.agree(comm, context);
 
@@ -449,6 +466,24 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
         read_histories(g.get(), cb, {}, hist, comm, status);
         state.contacts.resize(m);
         for (std::size_t k = 0; k < m; ++k) state.contacts[k] = {ids[2 * k], ids[2 * k + 1], hist.get(k)};
+    }
+    if (h5::exists(root, "observables")) {
+        h5::Handle g = h5::open_group(root, "observables", status);
+        if (h5::exists(g.get(), "map_sums")) {
+            const std::vector<hsize_t> shape = h5::dataset_shape(g.get(), "map_sums");
+            state.map_samples = h5::read_int_attribute(g.get(), "samples").value_or(0);
+            const std::uint64_t k = shape.size() == 1 ? shape[0] : 0;
+            state.map_sums.assign(k, 0);
+            h5::read_rows(g.get(), "map_sums", rows_on_root(k, comm), {}, state.map_sums.data(), comm, status);
+        }
+        if (h5::exists(g.get(), "angle_of_repose")) {
+            const std::vector<hsize_t> shape = h5::dataset_shape(g.get(), "angle_of_repose");
+            const std::uint64_t rows = shape.size() == 2 ? shape[0] : 0;
+            state.angle_series.assign(2 * rows, 0.0);
+            const RowBlock block = rows_on_root(rows, comm);
+            h5::read_rows(g.get(), "angle_of_repose", block, {2}, state.angle_series.data(), comm, status);
+            state.angle_series.resize(2 * block.count);
+        }
     }
     status.check(file.close(), "closing the file");
 

@@ -16,6 +16,10 @@
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
+//   /observables/map_sums (K) int64, attribute samples: the fixed-point sums of the cross-section
+//      maps so far (drivers/observer.hpp), summed over the ranks; absent when the run has no maps.
+//   /observables/angle_of_repose (R, 2): (time s, angle deg) of every series row so far, for the
+//      window mean of the summary (a restart may write to another directory).
 // force and torque are stored because the first half-kick after a restart uses the forces of
 // the last step; recomputing them would advance the tangential springs a second time.
 // x_at_build (positions at the last neighbour-list build) makes the restarted run rebuild at
@@ -68,6 +72,13 @@ struct CheckpointState {
     int walls = k_max_walls;          ///< walls of the case: wall histories are stored for these only
     CheckpointParticles particles;
     std::vector<ContactRecord> contacts;
+    /// Global sums of the maps sampled so far and their sample count (empty: no maps). Written
+    /// from rank 0's copy; read into rank 0 only (every other rank gets zeros of the same size),
+    /// so that the sum over the ranks of a restarted run is the global sum again.
+    std::vector<std::int64_t> map_sums;
+    std::int64_t map_samples = 0;
+    /// (time, angle of repose) of the series rows so far, flattened; the same convention (rank 0).
+    std::vector<double> angle_series;
     // filled by read_checkpoint
     std::uint64_t total_particles = 0, total_contacts = 0;
     std::int64_t written_by_ranks = 0;

@@ -3,10 +3,8 @@
 #include "io/root_status.hpp"
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -77,45 +75,6 @@ void SeriesWriter::write_row(const std::vector<double>& values)
     for (std::size_t k = 0; k < values.size() && ok; ++k) ok = std::fprintf(file_, k == 0 ? "%.17g" : ",%.17g", values[k]) > 0;
     ok = ok && std::fputc('\n', file_) != EOF && std::fflush(file_) == 0;
     if (!ok) throw OutputError("cannot write a row to '" + path_ + "': " + std::strerror(errno));
-}
-
-SeriesColumn read_series_column(const std::string& path, const std::string& column, double max_time)
-{
-    SeriesColumn out;
-    std::ifstream in(path);
-    std::string line;
-    if (!in || !std::getline(in, line)) return out;
-    auto split = [](const std::string& text) {
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        while (true) {
-            const std::size_t comma = text.find(',', start);
-            cells.push_back(text.substr(start, comma - start));
-            if (comma == std::string::npos) return cells;
-            start = comma + 1;
-        }
-    };
-    const std::vector<std::string> header = split(line);
-    std::size_t t_col = header.size(), v_col = header.size();
-    for (std::size_t k = 0; k < header.size(); ++k) {
-        if (header[k] == "time") t_col = k;
-        if (header[k] == column) v_col = k;
-    }
-    if (t_col == header.size() || v_col == header.size()) return out;
-    auto number = [](const std::string& text) {
-        char* end = nullptr;
-        const double x = std::strtod(text.c_str(), &end);
-        return end != text.c_str() ? x : std::numeric_limits<double>::quiet_NaN();
-    };
-    while (std::getline(in, line)) {
-        const std::vector<std::string> cells = split(line);
-        if (cells.size() != header.size()) continue;
-        const double t = number(cells[t_col]);
-        if (!(t <= max_time)) continue;
-        out.time.push_back(t);
-        out.values.push_back(number(cells[v_col]));
-    }
-    return out;
 }
 
 }  // namespace wetdem::io

@@ -41,12 +41,4 @@ private:
     std::FILE* file_ = nullptr;  // open on rank 0 only
 };
 
-/// Column `column` of an existing series file with its "time" column, for the rows with time <=
-/// max_time (a restart picks up the rows of the run it resumes). Empty when the file or the
-/// column is missing; unparsable values read as NaN. Not collective (rank 0 calls it).
-struct SeriesColumn {
-    std::vector<double> time, values;
-};
-[[nodiscard]] SeriesColumn read_series_column(const std::string& path, const std::string& column, double max_time);
-
 }  // namespace wetdem::io

@@ -123,7 +123,8 @@ foreach(_pair "1;1" "2;2" "2;3")
   list(GET _pair 1 _np2)
   add_test(NAME io4_restart_exact_np${_np}_to_np${_np2}
            COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_wet_case} --steps 400 --dt 2.5e-6
-                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_${_np}_${_np2})
+                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_${_np}_${_np2}
+                   -- --set observables.map_interval=1e-4 --set time.output_interval=1e-4)
   set_tests_properties(io4_restart_exact_np${_np}_to_np${_np2} PROPERTIES PROCESSORS ${_np2}
                        PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
   list(APPEND _io4_tests io4_restart_exact_np${_np}_to_np${_np2})

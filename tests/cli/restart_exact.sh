@@ -2,8 +2,8 @@
 # Exact restart of the real executable (issue #4): run a case for STEPS steps on NP ranks with a
 # checkpoint half way, resume from that checkpoint on NP_RESTART ranks in another directory, and
 # require that final.csv and the particle and contact data of the two final checkpoints are
-# identical byte for byte (h5diff, no tolerance), and that the restarted series.h5 and
-# snapshots continue from the checkpoint.
+# identical byte for byte (h5diff, no tolerance), as are maps.h5 and the summary's angle of repose
+# when the case has them, and that the restarted series.h5 and snapshots continue from the checkpoint.
 #
 #   restart_exact.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --out DIR --steps STEPS
 #                    --dt DT --np NP --np-restart NP_RESTART [--max-liquid-drift X] [-- extra wetdem args]
@@ -56,6 +56,18 @@ for group in /particles /contacts; do
     h5diff "$out/straight/$final_checkpoint" "$out/resumed/$final_checkpoint" "$group" "$group" >"$out/h5diff.log" 2>&1 ||
         { head -n 20 "$out/h5diff.log"; fail "the final checkpoints differ in $group"; }
 done
+# the observables (issue #5): the maps sampled before the checkpoint travel in it
+if [ -f "$out/straight/maps.h5" ]; then
+    [ -f "$out/resumed/maps.h5" ] || fail "the restart wrote no maps.h5"
+    h5diff "$out/straight/maps.h5" "$out/resumed/maps.h5" >"$out/h5diff_maps.log" 2>&1 ||
+        { head -n 20 "$out/h5diff_maps.log"; fail "maps.h5 of the restart differs"; }
+    for key in angle_of_repose_deg angle_of_repose_std_deg angle_samples map_samples; do
+        a=$(grep "\"$key\"" "$out/straight/summary.json")
+        b=$(grep "\"$key\"" "$out/resumed/summary.json")
+        [ -n "$a" ] && [ "$a" = "$b" ] || fail "summary.json $key differs after the restart: '$a' vs '$b'"
+    done
+    echo "restart_exact.sh: maps.h5 and the angle of repose are identical ($(grep '"map_samples"' "$out/resumed/summary.json" | tr -d ' ,'))"
+fi
 for attribute in step time liquid_initial wall_angle case_text; do
     a=$(h5dump -a "/$attribute" "$out/straight/$final_checkpoint" | grep -v HDF5)
     b=$(h5dump -a "/$attribute" "$out/resumed/$final_checkpoint" | grep -v HDF5)
