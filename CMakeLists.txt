@@ -27,9 +27,10 @@ find_package(toml11 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
 # Common flags. -ffp-contract=off: no fused multiply-add contraction, so one expression gives
-# the same bits wherever it is inlined (decomposition invariance, issue #7).
+# the same bits wherever it is inlined (decomposition invariance, issue #7). -fno-math-errno:
+# sqrt is one instruction, not a library call (same bits: sqrt is correctly rounded either way).
 add_library(wetdem_flags INTERFACE)
-target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off
+target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno
                        $<$<BOOL:${WETDEM_NATIVE}>:-march=native>)
 target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 if(WETDEM_SANITIZE)
