@@ -6,7 +6,6 @@
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
 #include "parallel/partition.hpp"
-#include "physics/wall_forces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -149,7 +148,7 @@ void Simulation::compute_forces()
             timer_.mark(Phase::Pairs);
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Gather);
-            physics::add_wall_forces<Law>(store_, walls_, model.wall, dt_);
+            physics::add_wall_forces<Law>(store_, walls_, wall_candidates_, model.wall, dt_);
             timer_.mark(Phase::Walls);
         },
         model_);
@@ -244,6 +243,7 @@ void Simulation::arrange_after_migration()
                                    " liquid bridges left the neighbour list before rupturing");
     }
     x_at_build_.assign(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()));
+    physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
 }
 
 std::optional<std::string> Simulation::audit()

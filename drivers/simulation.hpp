@@ -20,6 +20,7 @@
 #include "physics/liquid_migration.hpp"
 #include "physics/pair_forces.hpp"
 #include "physics/wall_bridges.hpp"
+#include "physics/wall_forces.hpp"
 #include "physics/walls.hpp"
 
 #include <mpi.h>
@@ -165,6 +166,7 @@ private:
     double liquid_initial_ = 0.0;
     std::vector<Vec3> x_at_build_;
     std::vector<physics::Wall> walls_;
+    std::vector<physics::WallCandidate> wall_candidates_;  // (particle, wall) pairs that may touch, from the last rebuild
     std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_history_;
     parallel::ParticleCensus census_;
     PhaseTimer timer_;

@@ -8,54 +8,93 @@
 //   -> Law::evaluate with s.wall_history[i][w] -> added to s.force[i] and s.torque[i].
 // Without contact the mechanical history of (i, w) is reset (springs zeroed, touching = false;
 // any liquid-bridge members are left to the liquid model). The wall's reaction is not recorded.
-// No allocation. Units: SI.
+// Only the (particle, wall) pairs near enough to touch before the next rebuild are tested
+// (find_wall_candidates, at each rebuild). No allocation. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/walls.hpp"
 
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
 namespace wetdem::physics {
 
-/// \pre walls.size() <= k_max_walls (throws std::length_error otherwise); force and torque hold
-/// the sums so far (e.g. gravity and pair forces). \post wall contributions added on owned particles.
+/// One (owned particle, wall) pair that may touch before the next neighbour-list rebuild.
+struct WallCandidate {
+    std::uint32_t particle;
+    std::uint32_t wall;
+};
+
+/// The (i, w) pairs, by particle then wall, with !clear_of_wall(w, x_i, r_i + margin): a
+/// particle that moves less than `margin` before the next call cannot touch any other wall. The
+/// mechanical history of every other pair is reset (as add_wall_forces would do, since they
+/// do not touch). Called at each rebuild with margin = the skin. \pre walls.size() <= k_max_walls
+void find_wall_candidates(ParticleStore& s, const std::vector<Wall>& walls, double margin,
+                          std::vector<WallCandidate>& out);
+
+/// Forgets the elastic memory of an open wall contact; liquid state belongs to the liquid model.
+inline void open_wall_contact(WallHistory& history) noexcept
+{
+    if (history.touching) {
+        history.tangential_spring.setZero();
+        history.rolling_spring.setZero();
+        history.touching = false;
+    }
+}
+
+/// Contact of owned particle i with wall w (see the header), added to s.force[i], s.torque[i].
+template <class Law>
+inline void add_wall_contact(ParticleStore& s, std::size_t i, const Wall& wall, WallHistory& history,
+                             const typename Law::Params& p, double dt) noexcept
+{
+    if (clear_of_wall(wall, s.x[i], s.radius[i])) {
+        open_wall_contact(history);
+        return;
+    }
+    const WallContact c = wall_contact(wall, s.x[i], s.radius[i]);
+    if (!c.touching) {
+        open_wall_contact(history);
+        return;
+    }
+    PairState state;
+    state.normal = c.normal;
+    state.overlap = c.overlap;
+    state.branch_i = s.radius[i] - c.overlap;
+    state.branch_j = 0.0;
+    state.v_contact = s.v[i] - state.branch_i * s.omega[i].cross(c.normal) - c.surface_velocity;
+    state.omega_rel = s.omega[i] - wall.omega_wall;
+    state.r_eff = c.r_eff;
+    state.m_eff = s.mass[i];
+    state.dt = dt;
+    const ContactForce f = Law::evaluate(state, p, history);
+    history.touching = true;
+    s.force[i] += f.force_on_i;
+    s.torque[i] += f.torque_on_i;
+}
+
+/// Every owned particle against every wall. \pre walls.size() <= k_max_walls (throws
+/// std::length_error otherwise); force and torque hold the sums so far (e.g. gravity and pair
+/// forces). \post wall contributions added on owned particles.
 template <class Law>
 void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const typename Law::Params& p, double dt)
 {
     static_assert(is_contact_law<Law>::value, "add_wall_forces needs a contact law");
     if (walls.size() > static_cast<std::size_t>(k_max_walls))
         throw std::length_error("add_wall_forces: more walls than k_max_walls");
-    for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        for (std::size_t w = 0; w < walls.size(); ++w) {
-            WallHistory& history = s.wall_history[i][w];
-            const bool clear = clear_of_wall(walls[w], s.x[i], s.radius[i]);
-            const WallContact c = clear ? WallContact{} : wall_contact(walls[w], s.x[i], s.radius[i]);
-            if (!c.touching) {  // forget the elastic memory; liquid state belongs to the liquid model
-                if (history.touching) {
-                    history.tangential_spring.setZero();
-                    history.rolling_spring.setZero();
-                    history.touching = false;
-                }
-                continue;
-            }
-            PairState state;
-            state.normal = c.normal;
-            state.overlap = c.overlap;
-            state.branch_i = s.radius[i] - c.overlap;
-            state.branch_j = 0.0;
-            state.v_contact = s.v[i] - state.branch_i * s.omega[i].cross(c.normal) - c.surface_velocity;
-            state.omega_rel = s.omega[i] - walls[w].omega_wall;
-            state.r_eff = c.r_eff;
-            state.m_eff = s.mass[i];
-            state.dt = dt;
-            const ContactForce f = Law::evaluate(state, p, history);
-            history.touching = true;
-            s.force[i] += f.force_on_i;
-            s.torque[i] += f.torque_on_i;
-        }
-    }
+    for (std::size_t i = 0; i < s.num_owned(); ++i)
+        for (std::size_t w = 0; w < walls.size(); ++w) add_wall_contact<Law>(s, i, walls[w], s.wall_history[i][w], p, dt);
+}
+
+/// The same for the candidates of find_wall_candidates only (same result: the others are clear).
+template <class Law>
+void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std::vector<WallCandidate>& candidates,
+                     const typename Law::Params& p, double dt) noexcept
+{
+    static_assert(is_contact_law<Law>::value, "add_wall_forces needs a contact law");
+    for (const WallCandidate& c : candidates)
+        add_wall_contact<Law>(s, c.particle, walls[c.wall], s.wall_history[c.particle][c.wall], p, dt);
 }
 
 }  // namespace wetdem::physics
