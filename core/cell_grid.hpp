@@ -26,6 +26,7 @@ public:
     [[nodiscard]] const Vec3& hi() const noexcept { return hi_; }
     [[nodiscard]] const Vec3& cell_size() const noexcept { return h_; }
     [[nodiscard]] const std::array<bool, 3>& periodic() const noexcept { return periodic_; }
+    [[nodiscard]] bool any_periodic() const noexcept { return any_periodic_; }
 
     [[nodiscard]] std::array<int, 3> coords_of(const Vec3& x) const noexcept;
     [[nodiscard]] int index(const std::array<int, 3>& c) const noexcept { return c[0] + n_[0] * (c[1] + n_[1] * c[2]); }

@@ -4,10 +4,15 @@ namespace wetdem::physics {
 
 void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::vector<PairResult>& results) noexcept
 {
+    const PairResult* const res = results.data();
+    const Incidence* const incidence = list.incidence.data();
+    const std::uint32_t* const offset = list.offset.data();
+    Vec3* const force = s.force.data();
+    Vec3* const torque = s.torque.data();
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        Vec3 f = s.force[i], t = s.torque[i];
-        for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e) {
-            const PairResult& r = results[e->pair];
+        Vec3 f = force[i], t = torque[i];
+        for (const Incidence* e = incidence + offset[i]; e != incidence + offset[i + 1]; ++e) {
+            const PairResult& r = res[e->pair];
             if (!r.active) continue;
             if (e->is_first) {
                 f += r.force_on_first;
@@ -17,8 +22,8 @@ void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::v
                 t += r.torque_on_second;
             }
         }
-        s.force[i] = f;
-        s.torque[i] = t;
+        force[i] = f;
+        torque[i] = t;
     }
 }
 

@@ -52,40 +52,52 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     const std::size_t n_pairs = list.num_pairs();
     results.resize(n_pairs);
     events.assign(n_pairs, BridgeEvent::none);
+    // Raw pointers: the stores below (history, results) cannot then make the compiler reload
+    // the vectors' data pointers in every iteration.
+    const std::uint32_t* const first = list.first.data();
+    const std::uint32_t* const second = list.second.data();
+    const Vec3* const x = s.x.data();
+    const double* const radius = s.radius.data();
+    ContactHistory* const hist = history.data();
+    PairResult* const res = results.data();
+    BridgeEvent* const ev = events.data();
+    const bool periodic = grid.any_periodic();
     for (std::size_t p = 0; p < n_pairs; ++p) {
-        const std::uint32_t i = list.first[p], j = list.second[p];
-        const Vec3 d = grid.minimum_image(s.x[i] - s.x[j]);
-        const double reach = s.radius[i] + s.radius[j];
+        const std::uint32_t i = first[p], j = second[p];
+        Vec3 d = x[i] - x[j];
+        if (periodic) d = grid.minimum_image(d);
+        const double reach = radius[i] + radius[j];
         const double dist2 = d.squaredNorm();
-        ContactHistory& h = history[p];
-        PairResult& out = results[p];
-        if (dist2 >= reach * reach && !h.wet) {
+        ContactHistory& h = hist[p];
+        PairResult& out = res[p];
+        const bool touching = dist2 < reach * reach;
+        if (!touching && !h.wet) {  // most listed pairs: apart and without a bridge
             if (h.touching || h.formed_dry) open_contact(h);
             out.active = false;
             continue;
         }
-        out.force_on_first.setZero();
-        out.torque_on_first.setZero();
-        out.torque_on_second.setZero();
         out.active = true;
-        if (dist2 < reach * reach) {
-            const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], s.radius[i],
-                                                           s.radius[j], s.mass[i], s.mass[j], dt);
+        if (touching) {
+            const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], radius[i],
+                                                           radius[j], s.mass[i], s.mass[j], dt);
             const ContactForce f = Law::evaluate(state, params, h);
             h.touching = true;
             out.force_on_first = f.force_on_i;
             out.torque_on_first = f.torque_on_i;
             out.torque_on_second = f.torque_on_j;
-            if (liquid != nullptr && !h.wet && !h.formed_dry) events[p] = BridgeEvent::form;
+            if (liquid != nullptr && !h.wet && !h.formed_dry) ev[p] = BridgeEvent::form;
         } else {
             open_contact(h);
+            out.force_on_first.setZero();
+            out.torque_on_first.setZero();
+            out.torque_on_second.setZero();
         }
         if (liquid != nullptr && h.wet) {
             const double dist = std::sqrt(dist2), separation = dist - reach, volume = h.bridge_volume();
             if (bridge_ruptures(*liquid, volume, separation)) {
-                events[p] = BridgeEvent::rupture;
+                ev[p] = BridgeEvent::rupture;
             } else {
-                const double R = bridge_radius(s.radius[i], s.radius[j]);
+                const double R = bridge_radius(radius[i], radius[j]);
                 out.force_on_first -= (capillary_force(*liquid, R, volume, separation) / dist) * d;
             }
         }
