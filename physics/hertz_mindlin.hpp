@@ -46,7 +46,9 @@ struct HertzMindlin {
         double rolling_friction = 0.0;  ///< mu_r, -
     };
 
-    [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
+    // always inlined: it is the body of the pair loop (see physics/pair_forces.hpp)
+    [[nodiscard]] [[gnu::always_inline]] static inline ContactForce evaluate(const PairState& s, const Params& p,
+                                                                         ContactHistory& h) noexcept
     {
         const Vec3& n = s.normal;
         const double sqrt_r_delta = std::sqrt(s.r_eff * s.overlap);
@@ -61,10 +63,11 @@ struct HertzMindlin {
                                         p.friction * f_n, s.dt, h.tangential_spring);
         const Vec3 m_roll = RollingResistance::torque(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction,
                                                       s.dt, h.rolling_spring);
+        const Vec3 n_x_ft = n.cross(f_t);  // (-b_i n) x F_t = -b_i (n x F_t), (b_j n) x (-F_t) = -b_j (n x F_t)
         ContactForce out;
         out.force_on_i = f_n * n + f_t;
-        out.torque_on_i = (-s.branch_i * n).cross(f_t) + m_roll;
-        out.torque_on_j = (s.branch_j * n).cross(-f_t) - m_roll;
+        out.torque_on_i = m_roll - s.branch_i * n_x_ft;
+        out.torque_on_j = -(s.branch_j * n_x_ft + m_roll);
         out.normal_force = f_n;
         return out;
     }

@@ -45,13 +45,15 @@ namespace wetdem::physics {
 ///   if |F| > limit: F <- limit F/|F| and spring <- -F / stiffness (the spring alone then carries
 ///   the capped force, so the contact slides at the limit and sticks again without a jump).
 /// Used for sliding (rate = tangential velocity, F a force, limit mu F_n) and rolling (rate =
-/// rolling angular velocity, F a torque, no damping). \pre rate is in the plane normal to n,
-/// stiffness > 0, limit >= 0
+/// rolling angular velocity, F a torque, no damping: Damped = false skips the damping term).
+/// \pre rate is in the plane normal to n, stiffness > 0, limit >= 0
+template <bool Damped = true>
 [[nodiscard]] inline Vec3 limited_spring(const Vec3& n, const Vec3& rate, double stiffness, double damping,
                                          double limit, double dt, Vec3& spring) noexcept
 {
     spring = rotate_into_plane(spring, n) + dt * rate;
-    Vec3 f = -stiffness * spring - damping * rate;
+    Vec3 f = -stiffness * spring;
+    if constexpr (Damped) f -= damping * rate;
     const double f2 = f.squaredNorm();
     if (f2 > limit * limit) {
         f *= limit / std::sqrt(f2);
@@ -74,7 +76,7 @@ struct RollingResistance {
         }
         const double k_r = 2.25 * normal_stiffness * mu_r * mu_r * r_eff * r_eff;
         const Vec3 omega_r = tangential_part(omega_rel, normal);
-        return limited_spring(normal, omega_r, k_r, 0.0, mu_r * r_eff * normal_force, dt, spring);
+        return limited_spring<false>(normal, omega_r, k_r, 0.0, mu_r * r_eff * normal_force, dt, spring);
     }
 };
 
