@@ -27,8 +27,12 @@ void NeighborList::build(const ParticleStore& store, const CellGrid& grid, doubl
     first.clear();
     second.clear();
     std::array<int, 27> stencil{};
+    int count = 0, stencil_cell = -1;  // owned particles come sorted by cell: one stencil per cell
     for (std::size_t i = 0; i < n_owned; ++i) {
-        const int count = grid.neighbor_cells(static_cast<int>(cell_of_[i]), stencil);
+        if (static_cast<int>(cell_of_[i]) != stencil_cell) {
+            stencil_cell = static_cast<int>(cell_of_[i]);
+            count = grid.neighbor_cells(stencil_cell, stencil);
+        }
         for (int s = 0; s < count; ++s) {
             const int c = stencil[s];
             for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
