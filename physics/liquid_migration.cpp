@@ -1,6 +1,8 @@
 #include "physics/liquid_migration.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace wetdem::physics {
 
@@ -66,10 +68,20 @@ void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const
                                LiquidStep& step)
 {
     const std::vector<double>& film_start = step.film_start;
-    for (std::uint32_t p = 0; p < list.num_pairs(); ++p)
+    // Events are rare: skip 8 event-free pairs at a time (BridgeEvent::none is 0).
+    static_assert(sizeof(BridgeEvent) == 1 && static_cast<int>(BridgeEvent::none) == 0);
+    const std::uint32_t n_pairs = static_cast<std::uint32_t>(list.num_pairs());
+    std::uint32_t p = 0;
+    for (; p + 8 <= n_pairs; p += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, events.data() + p, sizeof word);
+        if (word == 0) continue;
+        for (std::uint32_t q = p; q < p + 8; ++q)
+            if (events[q] != BridgeEvent::none) step.touch(q, history[q]);
+    }
+    for (; p < n_pairs; ++p)
         if (events[p] != BridgeEvent::none) step.touch(p, history[p]);
-    const std::vector<std::uint32_t> event_pairs = step.touched_pairs();
-    for (const std::uint32_t i : owned_ends(s, list, event_pairs)) {
+    for (const std::uint32_t i : owned_ends(s, list, step.touched_pairs())) {
         const Incidence* begin = list.incident_begin(i);
         const Incidence* end = list.incident_end(i);
         // Formation: draw from the film, partners in id order, never below zero.
