@@ -8,6 +8,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
 option(WETDEM_NATIVE "compile with -march=native (binaries not portable)" OFF)
+# -mavx2: three-operand SSE/AVX code, fewer register moves in the pair loop (dry drum: -17 %
+# instructions per step); the same bits as the default build (no FMA: -ffp-contract=off).
+option(WETDEM_AVX2 "compile with -mavx2 (binaries need an AVX2 CPU)" OFF)
 option(WETDEM_SANITIZE "address + undefined behaviour sanitizers" OFF)
 
 set(MPI_CXX_SKIP_MPICXX ON CACHE BOOL "" FORCE)
@@ -31,7 +34,7 @@ find_package(CLI11 2 REQUIRED)
 # sqrt is one instruction, not a library call (same bits: sqrt is correctly rounded either way).
 add_library(wetdem_flags INTERFACE)
 target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno
-                       $<$<BOOL:${WETDEM_NATIVE}>:-march=native>)
+                       $<$<BOOL:${WETDEM_NATIVE}>:-march=native> $<$<BOOL:${WETDEM_AVX2}>:-mavx2>)
 target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 if(WETDEM_SANITIZE)
   target_compile_options(wetdem_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
