@@ -57,7 +57,10 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     const std::uint32_t* const first = list.first.data();
     const std::uint32_t* const second = list.second.data();
     const Vec3* const x = s.x.data();
+    const Vec3* const v = s.v.data();
+    const Vec3* const omega = s.omega.data();
     const double* const radius = s.radius.data();
+    const double* const mass = s.mass.data();
     ContactHistory* const hist = history.data();
     PairResult* const res = results.data();
     BridgeEvent* const ev = events.data();
@@ -78,8 +81,8 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         }
         out.active = true;
         if (touching) {
-            const PairState state = make_sphere_pair_state(d, s.v[i], s.v[j], s.omega[i], s.omega[j], radius[i],
-                                                           radius[j], s.mass[i], s.mass[j], dt);
+            const PairState state = make_sphere_pair_state(d, v[i], v[j], omega[i], omega[j], radius[i], radius[j],
+                                                           mass[i], mass[j], dt);
             const ContactForce f = Law::evaluate(state, params, h);
             h.touching = true;
             out.force_on_first = f.force_on_i;
