@@ -76,6 +76,9 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     rebuild(false);
     liquid_initial_ = total_liquid().total();
     compute_forces();
+    // Pairs that touch at the start (a packed bed from a CSV file) are contacts without a bridge:
+    // their bridges form now, as they would on touching during the run (liquid is conserved).
+    if (liquid_) liquid_events();
 }
 
 void Simulation::set_up_grid(double r_max)

@@ -185,3 +185,23 @@ TEST_CASE("With wall bridges on, a wet bead on the floor forms a wall bridge, is
     CHECK_THAT(testing::film_of(sim, 1), WithinRel(film, 1e-14));
     CHECK(std::abs(sim.liquid_drift()) < 1e-15);
 }
+
+TEST_CASE("Beads that touch at the start get their bridges at once, in proportion to their films",
+          "[drivers][liquid][mpi]")
+{
+    // A packed bed read from a file: its contacts exist before the first step. They are contacts
+    // without a bridge, so the bridges form when the run starts, by the same rule as on touching.
+    const double a = 0.06 * k_bead_volume, b = 0.14 * k_bead_volume, c = 0.01 * k_bead_volume;
+    REQUIRE(a + b > v_max);
+    const double overlap = 1e-6;
+    const std::vector<io::ParticleRecord> beads{bead(1, Vec3(-r + overlap / 2, 0, 0), Vec3::Zero(), a),
+                                                bead(2, Vec3(r - overlap / 2, 0, 0), Vec3::Zero(), b),
+                                                bead(3, Vec3(0, 0, 3 * r), Vec3::Zero(), c)};  // apart
+    drivers::Simulation sim(testing::wet_box_spec(0.5), beads, MPI_COMM_WORLD);
+    CHECK_THAT(testing::bridge_volume(sim, 1, 2), WithinRel(v_max, 1e-14));
+    CHECK_THAT(testing::film_of(sim, 1), WithinRel(a - v_max * a / (a + b), 1e-14));
+    CHECK_THAT(testing::film_of(sim, 2), WithinRel(b - v_max * b / (a + b), 1e-14));
+    CHECK(testing::film_of(sim, 3) == c);
+    CHECK(testing::bridge_volume(sim, 1, 3) <= 0.0);  // not listed (-1) or listed without a bridge (0)
+    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+}
