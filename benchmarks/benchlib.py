@@ -198,13 +198,15 @@ def read_tsv(path):
         return list(csv.DictReader(f, delimiter="\t"))
 
 
-def write_tsv(path, rows):
+def write_tsv(path, rows, columns=COLUMNS):
+    """Rows (dicts of strings) as a tab-separated file with the header `columns`; a missing or
+    None value is written empty. Through path.tmp and a rename. (benchmarks/scalinglib.py uses it too.)"""
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS, delimiter="\t", lineterminator="\n")
+        w = csv.DictWriter(f, fieldnames=columns, delimiter="\t", lineterminator="\n")
         w.writeheader()
         for r in rows:
-            w.writerow({k: r.get(k, "") for k in COLUMNS})
+            w.writerow({k: "" if r.get(k) is None else r[k] for k in columns})
     os.replace(tmp, path)
 
 

@@ -36,12 +36,12 @@ import statistics
 import subprocess
 import sys
 
+from benchlib import SECTION_BEGIN, SECTION_END, cpu_model, fmt, read_tsv, write_tsv  # shared with benchmarks/run
+
 COLUMNS = ["kind", "variant", "copies", "ranks", "rep", "steps", "particles", "ps_per_s",
            "loop_s", "elapsed_s", "halo_bytes_per_step", "imbalance", "rebalances", "contacts",
            "bridges", "liquid_relative_drift", "final_sha1", "same_as_ref", "profile",
            "date_utc", "load1", "state", "version", "priority", "command"]
-SECTION_BEGIN = "<!-- benchmarks/scaling: begin -->"      # as in benchlib.py
-SECTION_END = "<!-- benchmarks/scaling: end -->"
 PROFILE_HEAD = re.compile(r"^profile \(wall seconds, max over ranks; run ([0-9.eE+-]+) s\):")
 PROFILE_LINE = re.compile(r"^\s+(\S.*?)\s+([0-9.eE+-]+)\s+([0-9.eE+-]+) %\s*$")
 
@@ -53,23 +53,6 @@ def die(msg):
 
 def key_of(r):
     return "%s/%s/%s/%s" % (r["kind"], r["variant"], r["copies"], r["ranks"])
-
-
-def read_tsv(path):
-    if not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f, delimiter="\t"))
-
-
-def write_tsv(path, rows):
-    tmp = path + ".tmp"
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS, delimiter="\t", lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: r.get(k) or "" for k in COLUMNS})
-    os.replace(tmp, path)
 
 
 # ---- the lengthened drum ---------------------------------------------------------------------
@@ -210,7 +193,7 @@ def cmd_check(args):
                 bad += 1
             print("check %s: final.csv on %s ranks vs %s rank(s): %s"
                   % (variant, r["ranks"], ref["ranks"], r["same_as_ref"]))
-    write_tsv(args.rows, rows)
+    write_tsv(args.rows, rows, COLUMNS)
     sys.exit(1 if bad else 0)
 
 
@@ -223,14 +206,10 @@ def cmd_merge(args):
     keys = {key_of(r) for r in new} | set(args.drop)
     kept = [r for r in read_tsv(args.main)
             if key_of(r) not in keys and r["kind"] not in args.drop_kind]
-    write_tsv(args.main, kept + new)
+    write_tsv(args.main, kept + new, COLUMNS)
 
 
 # ---- the report ------------------------------------------------------------------------------
-
-def fmt(x):
-    return "%.3g" % x if x is not None else "-"
-
 
 def stats_of(rows, kind, variant, copies, ranks):
     rs = [r for r in rows if r["kind"] == kind and r["variant"] == variant
@@ -250,17 +229,6 @@ def cell(s):
 
 def ratio(a, b, scale=1.0):
     return "%.2f" % (a["median"] / (scale * b["median"])) if a and b else "-"
-
-
-def cpu_model():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def phase_median(rows):
