@@ -11,6 +11,9 @@ using GlobalId = std::uint64_t;  ///< particle id, unique over all ranks, stable
 
 inline constexpr double k_pi = 3.14159265358979323846;
 
+/// Volume of a sphere of radius r, 4/3 pi r^3 (m^3 for r in m).
+[[nodiscard]] constexpr double sphere_volume(double r) noexcept { return 4.0 / 3.0 * k_pi * r * r * r; }
+
 /// v / |v|, or the zero vector when |v| == 0 (used for directions of possibly vanishing motion).
 inline Vec3 normalized_or_zero(const Vec3& v) noexcept
 {

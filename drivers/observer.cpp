@@ -15,8 +15,6 @@ namespace {
 
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 
-double particle_volume(double r) { return 4.0 / 3.0 * k_pi * r * r * r; }
-
 }  // namespace
 
 Observer::Observer(const Simulation& sim)
@@ -96,7 +94,7 @@ void Observer::sample_maps(const Simulation& sim, const ParticleFlow& flow)
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         physics::MapParticle p;
         p.x = s.x[i];
-        p.volume = particle_volume(s.radius[i]);
+        p.volume = sphere_volume(s.radius[i]);
         p.phi = flow.phi[i];
         p.temperature = flow.temperature[i];
         p.liquid = flow.liquid.liquid[i];
@@ -136,9 +134,9 @@ void Observer::write_maps(const Simulation& sim, const std::string& path) const
         {"bridges_per_particle", "", m.bridges_per_particle},
     };
     const physics::SurfacePoints surface = physics::free_surface_points(m.solid_fraction, c);
+    const physics::SurfaceFit fit = physics::fit_surface_points(surface);
     file.surface_x = surface.x;
     file.surface_z = surface.z;
-    const physics::SurfaceFit fit = physics::fit_free_surface(m.solid_fraction, c);
     file.angle_of_repose_deg = fit.valid ? fit.angle_deg : k_nan;
     file.window_start = map_start_;
     file.window_end = sim.time();

@@ -49,9 +49,10 @@ public:
     [[nodiscard]] bool map_sample_due(const Simulation& sim) const;
     /// Adds the particles to the maps as one sample.
     void sample_maps(const Simulation& sim, const ParticleFlow& flow);
-    /// Writes maps.h5 at `path` from the samples so far (rank 0 writes). Collective.
+    /// Writes maps.h5 at `path` from the samples so far (rank 0 writes); nothing without maps
+    /// (a box). Collective.
     void write_maps(const Simulation& sim, const std::string& path) const;
-    [[nodiscard]] bool has_maps() const noexcept { return maps_.has_value(); }
+    /// The maps' sums (nullptr: no maps).
     [[nodiscard]] const physics::MapAccumulator* maps() const noexcept { return maps_ ? &*maps_ : nullptr; }
     [[nodiscard]] physics::MapAccumulator* maps() noexcept { return maps_ ? &*maps_ : nullptr; }
     /// The window-averaged maps from the samples so far. Collective.

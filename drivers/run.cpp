@@ -148,12 +148,15 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     if (checkpoint) sim_holder.emplace(spec, *checkpoint, comm);
     else sim_holder.emplace(spec, comm);
     Simulation& sim = *sim_holder;
-    std::vector<std::int64_t> restored_map_sums;  // the maps sampled before the checkpoint
-    std::int64_t restored_map_samples = 0;
-    std::vector<double> angle_times, angles;      // the angle of repose of every series row
-    if (checkpoint) {
-        restored_map_sums = std::move(checkpoint->map_sums);
-        restored_map_samples = checkpoint->map_samples;
+    Observer observer(sim);
+    std::vector<double> angle_times, angles;  // the angle of repose of every series row
+    if (checkpoint) {  // the maps sampled and the angles measured before the checkpoint
+        if (observer.maps() && !checkpoint->map_sums.empty()) {
+            if (checkpoint->map_sums.size() != observer.maps()->sums().size())
+                throw io::CaseError("--restart " + cl.restart + ": the checkpoint's maps have other bins "
+                                    "(observables.bin_size cannot change at a restart)");
+            observer.maps()->restore(std::move(checkpoint->map_sums), checkpoint->map_samples);
+        }
         parallel::broadcast(checkpoint->angle_series, 0, comm);  // read on rank 0; every rank keeps all rows
         for (std::size_t k = 0; k + 1 < checkpoint->angle_series.size(); k += 2) {
             angle_times.push_back(checkpoint->angle_series[k]);
@@ -174,13 +177,6 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         "time", "kinetic_energy", "particles", "contacts", "steps_per_second", "imbalance", "wall_angle_deg", "rebuilds",
         "total_liquid", "film_volume", "bridge_volume", "bridges", "mean_bridge_volume", "bridges_per_particle", "liquid_drift",
         "angle_of_repose_deg"};
-    Observer observer(sim);
-    if (restarting && observer.maps() && !restored_map_sums.empty()) {
-        if (restored_map_sums.size() != observer.maps()->sums().size())
-            throw io::CaseError("--restart " + cl.restart + ": the checkpoint's maps have other bins (observables.bin_size "
-                                "cannot change at a restart)");
-        observer.maps()->restore(std::move(restored_map_sums), restored_map_samples);
-    }
 
     io::SeriesWriter series(comm, cl.out_dir + "/series.csv", series_columns, csv_mode);
     const std::string series_h5 = cl.out_dir + "/series.h5";
@@ -245,7 +241,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     auto write_row = [&](double steps_per_second) {
         const double imbalance = parallel::load_imbalance(sim.particles().num_owned(), comm);
         const physics::LiquidTally liquid = sim.total_liquid();
-        drift = sim.liquid_drift();
+        drift = sim.liquid_drift(liquid);
         const double bridges = static_cast<double>(liquid.bridge_count);
         const double angle = observer.angle_of_repose(sim);
         angle_times.push_back(sim.time());
@@ -328,7 +324,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     figures.particle_steps_per_second = total_particles * steps_run / std::max(wall_seconds, 1e-9);
     figures.imbalance = imbalance;
     figures.angle = window_stats(angle_times, angles, observer.angle_window_start());
-    if (observer.has_maps()) observer.write_maps(sim, cl.out_dir + "/maps.h5");
+    observer.write_maps(sim, cl.out_dir + "/maps.h5");  // drum runs only
     const std::vector<io::SummaryEntry> summary = run_summary(sim, observer, figures);
     const double pss = figures.particle_steps_per_second;
     io::write_summary_json(comm, cl.out_dir + "/summary.json", summary);

@@ -55,7 +55,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"liquid", wet},
         {"liquid_initial", sim.initial_liquid()},
         {"liquid_final", liquid.total()},
-        {"liquid_relative_drift", sim.liquid_drift()},
+        {"liquid_relative_drift", sim.liquid_drift(liquid)},
         {"film_volume", liquid.film},
         {"bridge_volume", liquid.bridges},
         {"bridges", liquid.bridge_count},

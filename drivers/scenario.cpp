@@ -24,7 +24,7 @@ std::int64_t particle_count(const io::SimulationSpec& spec)
     const double solid = spec.scenario == io::Scenario::Drum
                              ? spec.init.fill_fraction * k_pi * spec.drum.radius * spec.drum.radius * spec.drum.width
                              : spec.init.fill_fraction * (spec.box.hi - spec.box.lo).prod();
-    return std::llround(solid * spec.init.packing_fraction / (4.0 / 3.0 * k_pi * r * r * r));
+    return std::llround(solid * spec.init.packing_fraction / sphere_volume(r));
 }
 
 /// Lattice sites inside the container, sorted bottom-up (then x, then y).

@@ -17,9 +17,6 @@
 
 namespace wetdem::drivers {
 
-namespace {
-}
-
 std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
 {
     return static_cast<std::size_t>(mix64(k.first * 0x9e3779b97f4a7c15ULL ^ k.second));
@@ -67,7 +64,7 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     for (const auto& p : particles) {
         const Vec3 x = grid_.wrap(p.x);
         if (cell_owner_[grid_.cell_of(x)] != me) continue;
-        const double volume = 4.0 / 3.0 * k_pi * p.radius * p.radius * p.radius;
+        const double volume = sphere_volume(p.radius);
         const double m = density * volume;
         const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : spec_.liquid.initial_film_fraction * volume);
         store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, 0.4 * m * p.radius * p.radius, film);
@@ -265,10 +262,10 @@ std::optional<std::string> Simulation::audit()
     return result;
 }
 
-double Simulation::liquid_drift() const
+double Simulation::liquid_drift(const physics::LiquidTally& now) const noexcept
 {
     if (!liquid_ || liquid_initial_ == 0.0) return 0.0;
-    return (total_liquid().total() - liquid_initial_) / liquid_initial_;
+    return (now.total() - liquid_initial_) / liquid_initial_;
 }
 
 Vec3 Simulation::drum_angular_velocity(double t) const noexcept

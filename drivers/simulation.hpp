@@ -104,7 +104,9 @@ public:
     /// Total liquid at the start of the run, m^3.
     [[nodiscard]] double initial_liquid() const noexcept { return liquid_initial_; }
     /// (total liquid now - at start) / at start; 0 for a dry run. Collective.
-    [[nodiscard]] double liquid_drift() const;
+    [[nodiscard]] double liquid_drift() const { return liquid_drift(total_liquid()); }
+    /// The same from a tally already taken with total_liquid() (not collective).
+    [[nodiscard]] double liquid_drift(const physics::LiquidTally& now) const noexcept;
     /// Audits stop the run when |liquid_drift()| exceeds this.
     static constexpr double k_max_liquid_drift = 1e-12;
     [[nodiscard]] bool wet() const noexcept { return liquid_.has_value(); }

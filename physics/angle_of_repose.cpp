@@ -15,15 +15,19 @@ CrossSection CrossSection::for_drum(double drum_radius, double drum_width, doubl
     return c;
 }
 
+int CrossSection::bin_of(const Vec3& x) const noexcept
+{
+    const int ix = static_cast<int>(std::floor((x.x() - x_lo) / bin));
+    const int iz = static_cast<int>(std::floor((x.z() - z_lo) / bin));
+    return ix < 0 || ix >= nx || iz < 0 || iz >= nz ? -1 : iz * nx + ix;
+}
+
 std::vector<std::int64_t> bin_solid_volume(const ParticleStore& s, const CrossSection& c)
 {
     std::vector<std::int64_t> volume(static_cast<std::size_t>(c.num_bins()), 0);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        const int ix = static_cast<int>(std::floor((s.x[i].x() - c.x_lo) / c.bin));
-        const int iz = static_cast<int>(std::floor((s.x[i].z() - c.z_lo) / c.bin));
-        if (ix < 0 || ix >= c.nx || iz < 0 || iz >= c.nz) continue;
-        const double r = s.radius[i];
-        volume[static_cast<std::size_t>(iz) * c.nx + ix] += std::llround(4.0 / 3.0 * k_pi * r * r * r / k_volume_quantum);
+        const int b = c.bin_of(s.x[i]);
+        if (b >= 0) volume[static_cast<std::size_t>(b)] += std::llround(sphere_volume(s.radius[i]) / k_volume_quantum);
     }
     return volume;
 }
@@ -69,9 +73,8 @@ SurfacePoints free_surface_points(const std::vector<double>& phi, const CrossSec
     return surface;
 }
 
-SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& c)
+SurfaceFit fit_surface_points(const SurfacePoints& surface)
 {
-    const SurfacePoints surface = free_surface_points(phi, c);
     const std::vector<double>& xs = surface.x;
     const std::vector<double>& zs = surface.z;
     SurfaceFit fit;

@@ -31,6 +31,8 @@ struct CrossSection {
     /// Bins of edge `bin` covering the drum's cross-section [-R, R]^2.
     static CrossSection for_drum(double drum_radius, double drum_width, double bin);
     [[nodiscard]] int num_bins() const noexcept { return nx * nz; }
+    /// Index iz * nx + ix of the bin holding x (its x and z), or -1 outside the binned square.
+    [[nodiscard]] int bin_of(const Vec3& x) const noexcept;
 };
 
 /// Fixed-point particle volume per bin of the owned particles (sum over ranks for the map).
@@ -53,7 +55,13 @@ struct SurfacePoints {
 };
 [[nodiscard]] SurfacePoints free_surface_points(const std::vector<double>& phi, const CrossSection& section);
 
+/// Step 3 on surface points.
+[[nodiscard]] SurfaceFit fit_surface_points(const SurfacePoints& surface);
+
 /// Steps 2 and 3 on a solid-fraction map.
-[[nodiscard]] SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& section);
+[[nodiscard]] inline SurfaceFit fit_free_surface(const std::vector<double>& phi, const CrossSection& section)
+{
+    return fit_surface_points(free_surface_points(phi, section));
+}
 
 }  // namespace wetdem::physics

@@ -49,11 +49,9 @@ MapAccumulator::MapAccumulator(const CrossSection& section)
 
 void MapAccumulator::add(const MapParticle& p)
 {
-    const CrossSection& c = section_;
-    const int ix = static_cast<int>(std::floor((p.x.x() - c.x_lo) / c.bin));
-    const int iz = static_cast<int>(std::floor((p.x.z() - c.z_lo) / c.bin));
-    if (ix < 0 || ix >= c.nx || iz < 0 || iz >= c.nz) return;
-    const auto b = static_cast<std::size_t>(iz) * c.nx + ix;
+    const int bin = section_.bin_of(p.x);
+    if (bin < 0) return;
+    const auto b = static_cast<std::size_t>(bin);
     at(Count, b) += 1;
     at(Volume, b) += std::llround(p.volume / k_volume_quantum);
     at(Speed, b) += std::llround(p.phi.norm() / k_speed_quantum);

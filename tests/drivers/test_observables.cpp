@@ -82,6 +82,10 @@ TEST_CASE("The angle of repose, particle temperatures and maps of a drum do not 
     std::vector<double> verdict(12, 0.0);  // decided on rank 0, checked everywhere
     if (rank == 0) {
         const physics::CrossSectionMaps &a = reference.maps, &b = run.maps;
+        const double hottest = std::max_element(run.temperature.begin(), run.temperature.end(),
+                                                [](auto& x, auto& y) { return x.value < y.value; })->value;
+        double liquid = 0.0;
+        for (const IdValue& row : run.liquid) liquid += row.value;
         verdict = {std::memcmp(&reference.angle, &run.angle, sizeof(double)) == 0 ? 1.0 : 0.0,
                    reference.temperature == run.temperature ? 1.0 : 0.0,
                    reference.liquid == run.liquid ? 1.0 : 0.0,
@@ -94,13 +98,8 @@ TEST_CASE("The angle of repose, particle temperatures and maps of a drum do not 
                    run.angle,
                    static_cast<double>(run.temperature.size()),
                    static_cast<double>(b.samples),
-                   0.0,
-                   0.0};
-        verdict[10] = std::max_element(run.temperature.begin(), run.temperature.end(),
-                                       [](auto& x, auto& y) { return x.value < y.value; })->value;
-        double liquid = 0.0;
-        for (const IdValue& row : run.liquid) liquid += row.value;
-        verdict[11] = liquid;
+                   hottest,
+                   liquid};
     }
     parallel::broadcast(verdict, 0, MPI_COMM_WORLD);
     CHECK(verdict[0] == 1.0);  // angle
