@@ -32,8 +32,11 @@ find_package(CLI11 2 REQUIRED)
 # Common flags. -ffp-contract=off: no fused multiply-add contraction, so one expression gives
 # the same bits wherever it is inlined (decomposition invariance, issue #7). -fno-math-errno:
 # sqrt is one instruction, not a library call (same bits: sqrt is correctly rounded either way).
+# -fno-trapping-math: no code relies on floating-point traps, so the branch-free contact law
+# (both outcomes of a choice computed, one selected) may be vectorised; it changes no result.
 add_library(wetdem_flags INTERFACE)
 target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno
+                       -fno-trapping-math
                        $<$<BOOL:${WETDEM_NATIVE}>:-march=native> $<$<BOOL:${WETDEM_AVX2}>:-mavx2>)
 target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 if(WETDEM_SANITIZE)

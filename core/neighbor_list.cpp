@@ -7,6 +7,7 @@ namespace wetdem {
 void NeighborList::build(const ParticleStore& store, const CellGrid& grid, double margin,
                          const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra)
 {
+    ++builds_;
     const std::size_t n = store.size(), n_owned = store.num_owned();
     const int n_cells = grid.num_cells();
 

@@ -32,6 +32,8 @@ public:
                const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra = {});
 
     [[nodiscard]] std::size_t num_pairs() const noexcept { return first.size(); }
+    /// How many times build() has run: pair p means the same pair until this changes.
+    [[nodiscard]] std::uint64_t build_count() const noexcept { return builds_; }
 
     /// Incident pairs of owned particle i, sorted by partner gid.
     [[nodiscard]] const Incidence* incident_begin(std::size_t i) const noexcept { return incidence.data() + offset[i]; }
@@ -42,6 +44,7 @@ public:
     std::vector<Incidence> incidence;
 
 private:
+    std::uint64_t builds_ = 0;
     std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;  // binning scratch, reused
 };
 

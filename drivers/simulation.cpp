@@ -584,7 +584,7 @@ std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
 
 std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
 {
-    const bool have_forces = pair_results_.size() == list_.num_pairs();  // not before the first step of a restart
+    const bool have_forces = pair_results_.active.size() == list_.num_pairs();  // not before the first step of a restart
     std::vector<io::SnapshotContact> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
         const ContactHistory& h = pair_history_[p];
@@ -596,7 +596,7 @@ std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
         c.first = store_.gid[i];
         c.second = store_.gid[j];
         c.overlap = store_.radius[i] + store_.radius[j] - dist;
-        c.normal_force = have_forces && pair_results_[p].active && dist > 0.0 ? pair_results_[p].force_on_first.dot(d) / dist : 0.0;
+        c.normal_force = have_forces && pair_results_.active[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
         c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
         out.push_back(c);
     }

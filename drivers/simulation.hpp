@@ -164,7 +164,7 @@ private:
     parallel::Halo halo_;
     NeighborList list_;
     std::vector<ContactHistory> pair_history_;
-    std::vector<physics::PairResult> pair_results_;
+    physics::PairResults pair_results_;
     std::optional<physics::LiquidBridgeParams> liquid_;
     std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::BridgeEvent> events_;

@@ -7,7 +7,10 @@
 // particle); overlap > 0 means the bodies interpenetrate; velocities are those of i relative
 // to j at the contact point. Units: SI.
 #include "core/contact_history.hpp"
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
+
+#include <cmath>
 
 #include <type_traits>
 
@@ -53,22 +56,73 @@ struct is_contact_law<Law, std::void_t<decltype(Law::evaluate(std::declval<const
 
 namespace wetdem::physics {
 
-/// Pair state of two spheres from i's and j's kinematics; d = x_i - x_j (minimum image already
-/// applied by the caller). Branch lengths are r - overlap/2. \pre |d| > 0
-inline PairState make_sphere_pair_state(const Vec3& d, const Vec3& v_i, const Vec3& v_j,
-                                        const Vec3& omega_i, const Vec3& omega_j, double r_i,
-                                        double r_j, double m_i, double m_j, double dt) noexcept
+/// PairState of one contact as plain numbers (core/lanes.hpp), for laws that also run in the
+/// vectorised contact loop (physics/contact_batch.hpp). dt is passed to the law separately.
+struct LanePairState {
+    Lane3<double> normal;
+    double overlap;
+    Lane3<double> v_contact;
+    Lane3<double> omega_rel;
+    double r_eff, m_eff, branch_i, branch_j;
+};
+
+/// ContactForce as plain numbers.
+struct LaneContactForce {
+    Lane3<double> force_on_i, torque_on_i, torque_on_j;
+    double normal_force;
+};
+
+[[nodiscard]] inline LanePairState lane_state(const PairState& s) noexcept
 {
-    PairState s;
-    const double dist = d.norm();
+    return {to_lane(s.normal), s.overlap,  to_lane(s.v_contact), to_lane(s.omega_rel),
+            s.r_eff,           s.m_eff,    s.branch_i,           s.branch_j};
+}
+
+[[nodiscard]] inline ContactForce to_contact_force(const LaneContactForce& f) noexcept
+{
+    ContactForce out;
+    out.force_on_i = to_vec3(f.force_on_i);
+    out.torque_on_i = to_vec3(f.torque_on_i);
+    out.torque_on_j = to_vec3(f.torque_on_j);
+    out.normal_force = f.normal_force;
+    return out;
+}
+
+/// Pair state of two spheres; d = x_i - x_j (minimum image already applied by the caller),
+/// dv = v_i - v_j. Branch lengths are r - overlap/2. \pre |d| > 0
+[[nodiscard]] inline LanePairState sphere_pair_state(const Lane3<double>& d, const Lane3<double>& dv,
+                                                     const Lane3<double>& omega_i, const Lane3<double>& omega_j,
+                                                     double r_i, double r_j, double m_i, double m_j) noexcept
+{
+    LanePairState s;
+    const double dist = std::sqrt(squared_norm(d));
     s.normal = d / dist;
     s.overlap = r_i + r_j - dist;
     s.branch_i = r_i - 0.5 * s.overlap;
     s.branch_j = r_j - 0.5 * s.overlap;
-    s.v_contact = v_i - v_j - (s.branch_i * omega_i + s.branch_j * omega_j).cross(s.normal);
+    s.v_contact = dv - cross(s.branch_i * omega_i + s.branch_j * omega_j, s.normal);
     s.omega_rel = omega_i - omega_j;
     s.r_eff = r_i * r_j / (r_i + r_j);
     s.m_eff = m_i * m_j / (m_i + m_j);
+    return s;
+}
+
+/// The same with Vec3 in and a PairState out (single contacts, tests).
+inline PairState make_sphere_pair_state(const Vec3& d, const Vec3& v_i, const Vec3& v_j,
+                                        const Vec3& omega_i, const Vec3& omega_j, double r_i,
+                                        double r_j, double m_i, double m_j, double dt) noexcept
+{
+    const LanePairState l = sphere_pair_state(to_lane(d), to_lane(Vec3(v_i - v_j)), to_lane(omega_i),
+                                              to_lane(omega_j), r_i, r_j, m_i, m_j);
+    PairState s;
+    s.normal = to_vec3(l.normal);
+    s.overlap = l.overlap;
+    s.v_contact = to_vec3(l.v_contact);
+    s.omega_rel = to_vec3(l.omega_rel);
+    s.r_eff = l.r_eff;
+    s.m_eff = l.m_eff;
+    s.branch_i = l.branch_i;
+    s.branch_j = l.branch_j;
     s.dt = dt;
     return s;
 }

@@ -46,29 +46,40 @@ struct HertzMindlin {
         double rolling_friction = 0.0;  ///< mu_r, -
     };
 
-    // always inlined: it is the body of the pair loop (see physics/pair_forces.hpp)
-    [[nodiscard]] [[gnu::always_inline]] static inline ContactForce evaluate(const PairState& s, const Params& p,
-                                                                         ContactHistory& h) noexcept
+    /// One contact as plain numbers: the body of the vectorised contact loop
+    /// (physics/contact_batch.hpp) and, through evaluate(), of every single contact.
+    /// xi_t, xi_r: the tangential and rolling springs, updated.
+    [[nodiscard]] [[gnu::always_inline]] static inline LaneContactForce
+    evaluate_lane(const LanePairState& s, const Params& p, double dt, Lane3<double>& xi_t, Lane3<double>& xi_r) noexcept
     {
-        const Vec3& n = s.normal;
+        const Lane3<double>& n = s.normal;
         const double sqrt_r_delta = std::sqrt(s.r_eff * s.overlap);
         const double s_n = 2.0 * p.e_eff * sqrt_r_delta;
         const double s_t = 8.0 * p.g_eff * sqrt_r_delta;
-        const double v_n = s.v_contact.dot(n);
+        const double v_n = dot(s.v_contact, n);
         const double f_elastic = (2.0 / 3.0) * s_n * s.overlap;  // 4/3 E* sqrt(R*) delta^{3/2}
         const double f_n = std::max(f_elastic - p.damping_factor * std::sqrt(s.m_eff * s_n) * v_n, 0.0);
 
-        const Vec3 v_t = s.v_contact - v_n * n;
-        const Vec3 f_t = limited_spring(n, v_t, s_t, p.damping_factor * std::sqrt(s.m_eff * s_t),
-                                        p.friction * f_n, s.dt, h.tangential_spring);
-        const Vec3 m_roll = RollingResistance::torque(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction,
-                                                      s.dt, h.rolling_spring);
-        const Vec3 n_x_ft = n.cross(f_t);  // (-b_i n) x F_t = -b_i (n x F_t), (b_j n) x (-F_t) = -b_j (n x F_t)
-        ContactForce out;
+        const Lane3<double> v_t = s.v_contact - v_n * n;
+        const Lane3<double> f_t = limited_spring(n, v_t, s_t, p.damping_factor * std::sqrt(s.m_eff * s_t),
+                                                 p.friction * f_n, dt, xi_t);
+        const Lane3<double> m_roll =
+            RollingResistance::torque(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction, dt, xi_r);
+        const Lane3<double> n_x_ft = cross(n, f_t);  // (-b_i n) x F_t = -b_i (n x F_t), (b_j n) x (-F_t) = -b_j (n x F_t)
+        LaneContactForce out;
         out.force_on_i = f_n * n + f_t;
         out.torque_on_i = m_roll - s.branch_i * n_x_ft;
         out.torque_on_j = -(s.branch_j * n_x_ft + m_roll);
         out.normal_force = f_n;
+        return out;
+    }
+
+    [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
+    {
+        Lane3<double> xi_t = to_lane(h.tangential_spring), xi_r = to_lane(h.rolling_spring);
+        const ContactForce out = to_contact_force(evaluate_lane(lane_state(s), p, s.dt, xi_t, xi_r));
+        h.tangential_spring = to_vec3(xi_t);
+        h.rolling_spring = to_vec3(xi_r);
         return out;
     }
 };

@@ -13,6 +13,7 @@
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
+#include "physics/contact_batch.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/liquid_bridge.hpp"
 
@@ -25,7 +26,21 @@ struct PairResult {
     Vec3 force_on_first;
     Vec3 torque_on_first;
     Vec3 torque_on_second;
-    bool active;  ///< false: the pair exerts nothing this step
+};
+
+/// What pass 1 leaves for pass 2, one slot per listed pair, and the scratch space of both.
+struct PairResults {
+    std::vector<PairResult> value;     ///< valid where active
+    std::vector<std::uint8_t> active;  ///< 1: the pair exerts a force this step (touching or bridged)
+    /// 1 unless the pair was known to be apart, unbridged and without elastic memory at the last
+    /// call (then its history is all clear and pass 1 need not read it); recomputed from the
+    /// history when the list is rebuilt. It stays valid because between two calls a pair can only
+    /// gain a bridge while it touches (the liquid events).
+    std::vector<std::uint8_t> live;
+    std::uint64_t live_list_build = ~std::uint64_t{0};
+    ContactBatch touching;                 ///< this step's touching pairs
+    std::vector<std::uint32_t> candidates; ///< this step's pairs that touch or are live
+    std::vector<std::uint32_t> incident;   ///< gather: one particle's active incident pairs
 };
 
 /// Liquid event of a pair in the current step.
@@ -40,20 +55,35 @@ inline void open_contact(ContactHistory& h) noexcept
     h.formed_dry = false;
 }
 
-/// Pass 1. `liquid` is nullptr for a dry run. \pre history.size() == list.num_pairs()
-/// \post results and events sized num_pairs
+/// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged in results.touching and
+/// evaluated together (physics/contact_batch.hpp) when the law has a lane form, else one by one.
+/// Between two calls with the same list build the history may change only by the liquid events
+/// (see PairResults::live).
+/// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
                     const typename Law::Params& params, const LiquidBridgeParams* liquid, double dt,
-                    std::vector<ContactHistory>& history, std::vector<PairResult>& results,
-                    std::vector<BridgeEvent>& events)
+                    std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events)
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
-    results.resize(n_pairs);
+    results.value.resize(n_pairs);
+    results.active.resize(n_pairs);
     events.assign(n_pairs, BridgeEvent::none);
-    // Raw pointers: the stores below (history, results) cannot then make the compiler reload
-    // the vectors' data pointers in every iteration.
+    ContactBatch& batch = results.touching;
+    batch.clear(n_pairs);
+    if (results.live_list_build != list.build_count() || results.live.size() != n_pairs) {
+        results.live.resize(n_pairs);
+        for (std::size_t p = 0; p < n_pairs; ++p) {
+            const ContactHistory& h = history[p];
+            results.live[p] = h.touching || h.wet || h.formed_dry;
+        }
+        results.live_list_build = list.build_count();
+    }
+    std::fill(results.active.begin(), results.active.end(), std::uint8_t{0});
+    results.candidates.resize(n_pairs);
+    // Raw pointers: the stores below cannot then make the compiler reload the vectors' data
+    // pointers in every iteration.
     const std::uint32_t* const first = list.first.data();
     const std::uint32_t* const second = list.second.data();
     const Vec3* const x = s.x.data();
@@ -62,53 +92,98 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     const double* const radius = s.radius.data();
     const double* const mass = s.mass.data();
     ContactHistory* const hist = history.data();
-    PairResult* const res = results.data();
+    PairResult* const res = results.value.data();
+    std::uint8_t* const active = results.active.data();
+    std::uint8_t* const live = results.live.data();
+    std::uint32_t* const candidates = results.candidates.data();
     BridgeEvent* const ev = events.data();
     const bool periodic = grid.any_periodic();
-    for (std::size_t p = 0; p < n_pairs; ++p) {
+    auto separation_vector = [&](std::size_t p) {
+        const Vec3 d = x[first[p]] - x[second[p]];
+        return periodic ? grid.minimum_image(d) : d;
+    };
+
+    // The capillary force of a bridged pair (d = x_i - x_j, dist2 = |d|^2), added to its result,
+    // or its rupture.
+    auto bridge = [&](std::size_t p, const Vec3& d, double dist2) {
+        const ContactHistory& h = hist[p];
         const std::uint32_t i = first[p], j = second[p];
-        Vec3 d = x[i] - x[j];
-        if (periodic) d = grid.minimum_image(d);
+        const double dist = std::sqrt(dist2), separation = dist - (radius[i] + radius[j]);
+        const double volume = h.bridge_volume();
+        if (bridge_ruptures(*liquid, volume, separation)) {
+            ev[p] = BridgeEvent::rupture;
+        } else {
+            const double R = bridge_radius(radius[i], radius[j]);
+            res[p].force_on_first -= (capillary_force(*liquid, R, volume, separation) / dist) * d;
+        }
+    };
+
+    // 1a. the candidates, without branches: pairs that touch now or are live; the others (most
+    //     listed pairs: apart, dry, history clear) exert nothing and keep their clear history
+    std::size_t n_candidates = 0;
+    for (std::size_t p = 0; p < n_pairs; ++p) {
+        const double reach = radius[first[p]] + radius[second[p]];
+        const bool touching = separation_vector(p).squaredNorm() < reach * reach;
+        candidates[n_candidates] = static_cast<std::uint32_t>(p);
+        n_candidates += static_cast<std::size_t>(touching | (live[p] != 0));
+    }
+
+    // 1b. stage the touching candidates; treat the others (apart) at once
+    for (std::size_t c = 0; c < n_candidates; ++c) {
+        const std::uint32_t p = candidates[c], i = first[p], j = second[p];
+        const Vec3 d = separation_vector(p);
         const double reach = radius[i] + radius[j];
         const double dist2 = d.squaredNorm();
         ContactHistory& h = hist[p];
-        PairResult& out = res[p];
-        const bool touching = dist2 < reach * reach;
-        if (!touching && !h.wet) {  // most listed pairs: apart and without a bridge
-            if (h.touching || h.formed_dry) open_contact(h);
-            out.active = false;
+        if (dist2 < reach * reach) {
+            active[p] = 1;
+            live[p] = 1;
+            batch.add(p, to_lane(d), to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i],
+                      radius[j], mass[i], mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
             continue;
         }
-        out.active = true;
-        if (touching) {
-            const PairState state = make_sphere_pair_state(d, v[i], v[j], omega[i], omega[j], radius[i], radius[j],
-                                                           mass[i], mass[j], dt);
-            const ContactForce f = Law::evaluate(state, params, h);
-            h.touching = true;
-            out.force_on_first = f.force_on_i;
-            out.torque_on_first = f.torque_on_i;
-            out.torque_on_second = f.torque_on_j;
-            if (liquid != nullptr && !h.wet && !h.formed_dry) ev[p] = BridgeEvent::form;
+        if (h.touching || h.formed_dry) open_contact(h);
+        live[p] = h.wet;
+        if (!h.wet) continue;
+        active[p] = 1;  // apart, bridged
+        res[p] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+        if (liquid != nullptr) bridge(p, d, dist2);
+    }
+
+    // 1b. the contact law over the touching pairs
+    if constexpr (has_lane_evaluation<Law>::value) evaluate_contacts<Law>(batch, params, dt);
+
+    // 1c. results and springs back to the pairs' slots, then the bridges of touching pairs
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        const std::uint32_t p = batch.pair[k];
+        ContactHistory& h = hist[p];
+        PairResult& out = res[p];
+        if constexpr (has_lane_evaluation<Law>::value) {
+            h.tangential_spring = to_vec3(batch.get(ContactBatch::tangential_spring, k));
+            h.rolling_spring = to_vec3(batch.get(ContactBatch::rolling_spring, k));
+            out.force_on_first = to_vec3(batch.get(ContactBatch::force_on_i, k));
+            out.torque_on_first = to_vec3(batch.get(ContactBatch::torque_on_i, k));
+            out.torque_on_second = to_vec3(batch.get(ContactBatch::torque_on_j, k));
         } else {
-            open_contact(h);
-            out.force_on_first.setZero();
-            out.torque_on_first.setZero();
-            out.torque_on_second.setZero();
+            const std::uint32_t i = first[p], j = second[p];
+            const PairState state = make_sphere_pair_state(to_vec3(batch.get(ContactBatch::d, k)), v[i], v[j], omega[i],
+                                                           omega[j], radius[i], radius[j], mass[i], mass[j], dt);
+            const ContactForce f = Law::evaluate(state, params, h);
+            out = {f.force_on_i, f.torque_on_i, f.torque_on_j};
         }
-        if (liquid != nullptr && h.wet) {
-            const double dist = std::sqrt(dist2), separation = dist - reach, volume = h.bridge_volume();
-            if (bridge_ruptures(*liquid, volume, separation)) {
-                ev[p] = BridgeEvent::rupture;
-            } else {
-                const double R = bridge_radius(radius[i], radius[j]);
-                out.force_on_first -= (capillary_force(*liquid, R, volume, separation) / dist) * d;
-            }
+        h.touching = true;
+        if (liquid == nullptr) continue;
+        if (h.wet) {
+            const Vec3 d = to_vec3(batch.get(ContactBatch::d, k));
+            bridge(p, d, d.squaredNorm());
+        } else if (!h.formed_dry) {
+            ev[p] = BridgeEvent::form;
         }
     }
 }
 
 /// Pass 2: adds pair results to the owned particles' force and torque, partners in gid order.
-void gather_pair_forces(ParticleStore& s, const NeighborList& list, const std::vector<PairResult>& results) noexcept;
+void gather_pair_forces(ParticleStore& s, const NeighborList& list, PairResults& results);
 
 /// Number of touching pairs counted once over all ranks: a pair is counted by the rank that
 /// owns its lower-gid particle.

@@ -23,6 +23,7 @@
 // keep a small undamped rocking about its rest position.
 // Ref: J. Ai, J.-F. Chen, J. M. Rotter, J. Y. Ooi, Powder Technol. 206 (2011) 269-282,
 // doi:10.1016/j.powtec.2010.09.030 (model type C); also LIGGGHTS rolling_friction epsd2.
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
 #include <cmath>
@@ -32,12 +33,11 @@ namespace wetdem::physics {
 /// A spring vector carried over from the last step, turned into the plane normal to the current
 /// unit normal n: projected onto that plane and rescaled to its old length (zero if it was
 /// parallel to n). The caller's spring length is kept, so a rotating contact does not relax it.
-[[nodiscard]] inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& n) noexcept
+[[nodiscard]] inline Lane3<double> rotate_into_plane(const Lane3<double>& spring, const Lane3<double>& n) noexcept
 {
-    const Vec3 projected = tangential_part(spring, n);
-    const double p2 = projected.squaredNorm();
-    if (!(p2 > 0.0)) return Vec3::Zero();
-    return std::sqrt(spring.squaredNorm() / p2) * projected;
+    const Lane3<double> projected = tangential_part(spring, n);
+    const double p2 = squared_norm(projected);
+    return select(p2 > 0.0, std::sqrt(squared_norm(spring) / p2) * projected, Lane3<double>{0.0, 0.0, 0.0});
 }
 
 /// Elastic-plastic spring in the contact plane with viscous damping and a limit:
@@ -46,37 +46,61 @@ namespace wetdem::physics {
 ///   the capped force, so the contact slides at the limit and sticks again without a jump).
 /// Used for sliding (rate = tangential velocity, F a force, limit mu F_n) and rolling (rate =
 /// rolling angular velocity, F a torque, no damping: Damped = false skips the damping term).
+/// Branch-free (both outcomes computed, one selected) so that it vectorises.
 /// \pre rate is in the plane normal to n, stiffness > 0, limit >= 0
+template <bool Damped = true>
+[[nodiscard]] inline Lane3<double> limited_spring(const Lane3<double>& n, const Lane3<double>& rate, double stiffness,
+                                                  double damping, double limit, double dt,
+                                                  Lane3<double>& spring) noexcept
+{
+    spring = rotate_into_plane(spring, n) + dt * rate;
+    Lane3<double> f = -stiffness * spring;
+    if constexpr (Damped) f = f - damping * rate;
+    const double f2 = squared_norm(f);
+    const bool sliding = f2 > limit * limit;
+    const Lane3<double> capped = (limit / std::sqrt(f2)) * f;
+    spring = select(sliding, (-1.0 / stiffness) * capped, spring);
+    return select(sliding, capped, f);
+}
+
+/// The same on Vec3 (single contacts).
 template <bool Damped = true>
 [[nodiscard]] inline Vec3 limited_spring(const Vec3& n, const Vec3& rate, double stiffness, double damping,
                                          double limit, double dt, Vec3& spring) noexcept
 {
-    spring = rotate_into_plane(spring, n) + dt * rate;
-    Vec3 f = -stiffness * spring;
-    if constexpr (Damped) f -= damping * rate;
-    const double f2 = f.squaredNorm();
-    if (f2 > limit * limit) {
-        f *= limit / std::sqrt(f2);
-        spring = (-1.0 / stiffness) * f;
-    }
-    return f;
+    Lane3<double> xi = to_lane(spring);
+    const Lane3<double> f = limited_spring<Damped>(to_lane(n), to_lane(rate), stiffness, damping, limit, dt, xi);
+    spring = to_vec3(xi);
+    return to_vec3(f);
 }
 
 struct RollingResistance {
     /// Rolling torque on i (see the header for the law); updates the rolling spring.
     /// normal: unit, from j to i; omega_rel = omega_i - omega_j (rad/s); r_eff = R* (m);
     /// normal_stiffness = k_n (N/m); normal_force = F_n >= 0 (N); mu_r >= 0; dt (s).
-    [[nodiscard]] static Vec3 torque(const Vec3& normal, const Vec3& omega_rel, double r_eff,
-                                     double normal_stiffness, double normal_force, double mu_r, double dt,
-                                     Vec3& spring) noexcept
+    [[nodiscard]] static Lane3<double> torque(const Lane3<double>& normal, const Lane3<double>& omega_rel, double r_eff,
+                                              double normal_stiffness, double normal_force, double mu_r, double dt,
+                                              Lane3<double>& spring) noexcept
     {
-        if (!(mu_r > 0.0)) {
-            spring.setZero();
-            return Vec3::Zero();
+        const Lane3<double> zero{0.0, 0.0, 0.0};
+        if (!(mu_r > 0.0)) {  // the same for every contact of a run
+            spring = zero;
+            return zero;
         }
         const double k_r = 2.25 * normal_stiffness * mu_r * mu_r * r_eff * r_eff;
-        const Vec3 omega_r = tangential_part(omega_rel, normal);
+        const Lane3<double> omega_r = tangential_part(omega_rel, normal);
         return limited_spring<false>(normal, omega_r, k_r, 0.0, mu_r * r_eff * normal_force, dt, spring);
+    }
+
+    /// The same on Vec3.
+    [[nodiscard]] static Vec3 torque(const Vec3& normal, const Vec3& omega_rel, double r_eff, double normal_stiffness,
+                                     double normal_force, double mu_r, double dt, Vec3& spring) noexcept
+    {
+        Lane3<double> xi = to_lane(spring);
+        const Lane3<double> m =
+            torque(to_lane(normal), to_lane(omega_rel), r_eff, normal_stiffness, normal_force, mu_r, dt, xi);
+        spring = to_vec3(xi);
+        return to_vec3(m);
     }
 };
 
