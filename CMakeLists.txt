@@ -7,7 +7,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
 endif()
-option(WETDEM_NATIVE "compile with -march=native (binaries not portable)" OFF)
+# -march=native (default): the code is compiled for the vector units of the machine that builds it
+# (as GROMACS's GMX_SIMD=AUTO does); the contact loop then runs 4 or 8 contacts per instruction
+# (AVX2 / AVX-512) instead of 2 (SSE2). The bits are the same either way (no FMA contraction, the
+# vector operations are the IEEE ones); switch it OFF for binaries that must run on another CPU.
+option(WETDEM_NATIVE "compile with -march=native (binaries run only on CPUs like the build machine's)" ON)
 # -mavx2: three-operand SSE/AVX code, fewer register moves in the pair loop (dry drum: -17 %
 # instructions per step); the same bits as the default build (no FMA: -ffp-contract=off).
 option(WETDEM_AVX2 "compile with -mavx2 (binaries need an AVX2 CPU)" OFF)

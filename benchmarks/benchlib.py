@@ -176,17 +176,26 @@ def cmd_detail(args):
 
 
 def kept_section(path):
-    """The lines of path from SECTION_BEGIN to SECTION_END (both included), or []."""
+    """Every block of path from a line "<!-- NAME: begin -->" to its "<!-- NAME: end -->" (both
+    included), in file order: benchmarks/scaling's section (SECTION_BEGIN/END) and hand-written
+    notes ("<!-- notes: begin -->" ... "<!-- notes: end -->"), which a rewrite must not lose."""
     try:
         with open(path) as f:
             lines = f.read().split("\n")
     except OSError:
         return []
-    if SECTION_BEGIN not in lines:
-        return []
-    i = lines.index(SECTION_BEGIN)
-    j = lines.index(SECTION_END, i) if SECTION_END in lines[i:] else len(lines) - 1
-    return lines[i:j + 1]
+    begin = re.compile(r"^<!-- (.+): begin -->$")
+    kept, k = [], 0
+    while k < len(lines):
+        m = begin.match(lines[k])
+        if not m:
+            k += 1
+            continue
+        end = "<!-- %s: end -->" % m.group(1)
+        j = lines.index(end, k) if end in lines[k:] else len(lines) - 1
+        kept += lines[k:j + 1] + [""]
+        k = j + 1
+    return kept[:-1]
 
 
 # ---- results table ------------------------------------------------------------------------
