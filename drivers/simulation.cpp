@@ -147,7 +147,7 @@ void Simulation::compute_forces()
             timer_.mark(Phase::Pairs);
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Gather);
-            physics::add_wall_forces<Law>(store_, walls_, wall_candidates_, model.wall, dt_);
+            physics::add_wall_forces<Law>(store_, walls_, wall_candidates_, model.wall, dt_, wall_batch_);
             timer_.mark(Phase::Walls);
         },
         model_);

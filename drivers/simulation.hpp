@@ -165,6 +165,7 @@ private:
     NeighborList list_;
     std::vector<ContactHistory> pair_history_;
     physics::PairResults pair_results_;
+    physics::StateBatch wall_batch_;  // scratch of add_wall_forces
     std::optional<physics::LiquidBridgeParams> liquid_;
     std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::BridgeEvent> events_;

@@ -10,8 +10,7 @@
 //             contacts), so the bits are those of one contact evaluated alone
 //   unstage:  the pair loop copies results and springs back to the pair's slots
 //
-// Storage grows to the largest number of contacts seen and is then reused: no allocation in a
-// step once the run has settled.
+#include "core/column_store.hpp"
 #include "core/lanes.hpp"
 #include "physics/contact_law.hpp"
 
@@ -22,66 +21,36 @@
 
 namespace wetdem::physics {
 
-class ContactBatch {
-public:
-    /// First columns of each 3-vector (x; y and z follow) and the scalar columns.
-    enum Column : std::size_t {
+/// Columns of a touching pair: first columns of each 3-vector (x; y and z follow), then scalars.
+struct ContactColumn {
+    enum : std::size_t {
         d = 0, dv = 3, omega_i = 6, omega_j = 9, tangential_spring = 12, rolling_spring = 15,
         force_on_i = 18, torque_on_i = 21, torque_on_j = 24,
-        radius_i = 27, radius_j, mass_i, mass_j, num_columns
+        radius_i = 27, radius_j, mass_i, mass_j, count
     };
+};
 
-    /// Empties the batch and makes room for `capacity` contacts.
-    void clear(std::size_t capacity)
-    {
-        pair.clear();
-        if (capacity > stride_) {
-            stride_ = capacity;
-            data_.assign(num_columns * stride_, 0.0);
-        }
-    }
-    [[nodiscard]] std::size_t size() const noexcept { return pair.size(); }
-
-    /// Appends contact of list pair p. \pre size() < the capacity given to clear()
+/// The touching pairs of a step; tag = the list pair.
+class ContactBatch : public ColumnStore<ContactColumn::count> {
+public:
+    using C = ContactColumn;
+    /// Appends the contact of list pair p.
     void add(std::uint32_t p, const Lane3<double>& d_ij, const Lane3<double>& dv_ij, const Lane3<double>& w_i,
              const Lane3<double>& w_j, double r_i, double r_j, double m_i, double m_j, const Lane3<double>& xi_t,
              const Lane3<double>& xi_r) noexcept
     {
-        const std::size_t k = pair.size();
-        pair.push_back(p);
-        put(d, k, d_ij);
-        put(dv, k, dv_ij);
-        put(omega_i, k, w_i);
-        put(omega_j, k, w_j);
-        put(tangential_spring, k, xi_t);
-        put(rolling_spring, k, xi_r);
-        at(radius_i, k) = r_i;
-        at(radius_j, k) = r_j;
-        at(mass_i, k) = m_i;
-        at(mass_j, k) = m_j;
+        const std::size_t k = push(p);
+        put(C::d, k, d_ij);
+        put(C::dv, k, dv_ij);
+        put(C::omega_i, k, w_i);
+        put(C::omega_j, k, w_j);
+        put(C::tangential_spring, k, xi_t);
+        put(C::rolling_spring, k, xi_r);
+        at(C::radius_i, k) = r_i;
+        at(C::radius_j, k) = r_j;
+        at(C::mass_i, k) = m_i;
+        at(C::mass_j, k) = m_j;
     }
-
-    [[nodiscard]] double& at(std::size_t column, std::size_t k) noexcept { return data_[column * stride_ + k]; }
-    [[nodiscard]] double at(std::size_t column, std::size_t k) const noexcept { return data_[column * stride_ + k]; }
-    [[nodiscard]] Lane3<double> get(std::size_t column, std::size_t k) const noexcept
-    {
-        return {at(column, k), at(column + 1, k), at(column + 2, k)};
-    }
-    void put(std::size_t column, std::size_t k, const Lane3<double>& v) noexcept
-    {
-        at(column, k) = v.x;
-        at(column + 1, k) = v.y;
-        at(column + 2, k) = v.z;
-    }
-    /// Column c starts at data() + c * stride().
-    [[nodiscard]] double* data() noexcept { return data_.data(); }
-    [[nodiscard]] std::size_t stride() const noexcept { return stride_; }
-
-    std::vector<std::uint32_t> pair;  ///< list pair of each contact
-
-private:
-    std::vector<double> data_;
-    std::size_t stride_ = 0;
 };
 
 /// True for laws with a static evaluate_lane(LanePairState, Params, dt, xi_t, xi_r).
@@ -95,31 +64,74 @@ template <class Law>
 void evaluate_contacts(ContactBatch& b, const typename Law::Params& params, double dt) noexcept
 {
     static_assert(has_lane_evaluation<Law>::value, "evaluate_contacts needs Law::evaluate_lane");
-    using C = ContactBatch;
-    const std::size_t n = b.size(), stride = b.stride();
-    double* const col = b.data();
-    auto load = [col, stride](std::size_t c, std::size_t k) -> Lane3<double> {
-        return {col[c * stride + k], col[(c + 1) * stride + k], col[(c + 2) * stride + k]};
-    };
-    auto store = [col, stride](std::size_t c, std::size_t k, const Lane3<double>& v) {
-        col[c * stride + k] = v.x;
-        col[(c + 1) * stride + k] = v.y;
-        col[(c + 2) * stride + k] = v.z;
-    };
+    using C = ContactColumn;
+    const std::size_t n = b.size();
+    const ColumnView col = view(b);
     // Every column is read and written at index k only: no dependence between iterations.
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
-        const LanePairState s = sphere_pair_state(load(C::d, k), load(C::dv, k), load(C::omega_i, k),
-                                                  load(C::omega_j, k), col[C::radius_i * stride + k],
-                                                  col[C::radius_j * stride + k], col[C::mass_i * stride + k],
-                                                  col[C::mass_j * stride + k]);
-        Lane3<double> xi_t = load(C::tangential_spring, k), xi_r = load(C::rolling_spring, k);
+        const LanePairState s = sphere_pair_state(col.get(C::d, k), col.get(C::dv, k), col.get(C::omega_i, k),
+                                                  col.get(C::omega_j, k), col(C::radius_i, k), col(C::radius_j, k),
+                                                  col(C::mass_i, k), col(C::mass_j, k));
+        Lane3<double> xi_t = col.get(C::tangential_spring, k), xi_r = col.get(C::rolling_spring, k);
         const LaneContactForce f = Law::evaluate_lane(s, params, dt, xi_t, xi_r);
-        store(C::tangential_spring, k, xi_t);
-        store(C::rolling_spring, k, xi_r);
-        store(C::force_on_i, k, f.force_on_i);
-        store(C::torque_on_i, k, f.torque_on_i);
-        store(C::torque_on_j, k, f.torque_on_j);
+        col.put(C::tangential_spring, k, xi_t);
+        col.put(C::rolling_spring, k, xi_r);
+        col.put(C::force_on_i, k, f.force_on_i);
+        col.put(C::torque_on_i, k, f.torque_on_i);
+        col.put(C::torque_on_j, k, f.torque_on_j);
+    }
+}
+
+/// Columns of a contact given by its PairState (walls: j is the wall).
+struct StateColumn {
+    enum : std::size_t {
+        normal = 0, v_contact = 3, omega_rel = 6, tangential_spring = 9, rolling_spring = 12,
+        force_on_i = 15, torque_on_i = 18,
+        overlap = 21, r_eff, m_eff, branch_i, branch_j, count
+    };
+};
+
+/// Contacts staged by their PairState, e.g. the touching (particle, wall) pairs of a step; the
+/// tag is the caller's (the wall candidate).
+class StateBatch : public ColumnStore<StateColumn::count> {
+public:
+    using C = StateColumn;
+    void add(std::uint32_t t, const PairState& s, const Vec3& xi_t, const Vec3& xi_r) noexcept
+    {
+        const std::size_t k = push(t);
+        put(C::normal, k, to_lane(s.normal));
+        put(C::v_contact, k, to_lane(s.v_contact));
+        put(C::omega_rel, k, to_lane(s.omega_rel));
+        put(C::tangential_spring, k, to_lane(xi_t));
+        put(C::rolling_spring, k, to_lane(xi_r));
+        at(C::overlap, k) = s.overlap;
+        at(C::r_eff, k) = s.r_eff;
+        at(C::m_eff, k) = s.m_eff;
+        at(C::branch_i, k) = s.branch_i;
+        at(C::branch_j, k) = s.branch_j;
+    }
+};
+
+/// The law over every contact of a StateBatch: force_on_i, torque_on_i and the springs.
+template <class Law>
+void evaluate_states(StateBatch& b, const typename Law::Params& params, double dt) noexcept
+{
+    static_assert(has_lane_evaluation<Law>::value, "evaluate_states needs Law::evaluate_lane");
+    using C = StateColumn;
+    const std::size_t n = b.size();
+    const ColumnView col = view(b);
+#pragma GCC ivdep
+    for (std::size_t k = 0; k < n; ++k) {
+        const LanePairState s{col.get(C::normal, k), col(C::overlap, k),  col.get(C::v_contact, k),
+                              col.get(C::omega_rel, k), col(C::r_eff, k), col(C::m_eff, k),
+                              col(C::branch_i, k),      col(C::branch_j, k)};
+        Lane3<double> xi_t = col.get(C::tangential_spring, k), xi_r = col.get(C::rolling_spring, k);
+        const LaneContactForce f = Law::evaluate_lane(s, params, dt, xi_t, xi_r);
+        col.put(C::tangential_spring, k, xi_t);
+        col.put(C::rolling_spring, k, xi_r);
+        col.put(C::force_on_i, k, f.force_on_i);
+        col.put(C::torque_on_i, k, f.torque_on_i);
     }
 }
 

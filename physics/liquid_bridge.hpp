@@ -15,6 +15,7 @@
 // Refs: C. D. Willett et al., Langmuir 16 (2000) 9396, doi:10.1021/la000657y;
 //       R. Mani, D. Kadau, H. J. Herrmann, Granular Matter 15 (2013) 447, doi:10.1007/s10035-013-0408-x;
 //       G. Lian, C. Thornton, M. J. Adams, J. Colloid Interface Sci. 161 (1993) 138.
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
 
 #include <cmath>
@@ -57,18 +58,18 @@ struct LiquidBridgeParams {
 /// separation > rupture_distance(volume), decided as S^3 > (1 + theta/2)^3 V without a cube root.
 [[nodiscard]] inline bool bridge_ruptures(const LiquidBridgeParams& p, double volume, double separation) noexcept
 {
-    return separation > 0.0 && separation * separation * separation > p.rupture_factor_cubed * volume;
+    return (separation > 0.0) & (separation * separation * separation > p.rupture_factor_cubed * volume);  // no branch
 }
 
 /// Magnitude of the attractive capillary force, N. \pre volume >= 0, separation <= rupture distance
+/// Branch-free (every case computed, one selected), so that loops over bridges vectorise.
 [[nodiscard]] inline double capillary_force(const LiquidBridgeParams& p, double R, double volume,
                                             double separation) noexcept
 {
-    if (!(volume > 0.0)) return 0.0;
     const double f_max = 2.0 * k_pi * R * p.sigma_cos_theta;
-    if (separation <= 0.0) return f_max;
     const double s = separation * std::sqrt(R / volume);
-    return f_max / (1.0 + 1.05 * s + 2.5 * s * s);
+    const double f_apart = f_max / (1.0 + 1.05 * s + 2.5 * s * s);
+    return select(volume > 0.0, select(separation <= 0.0, f_max, f_apart), 0.0);
 }
 
 }  // namespace wetdem::physics

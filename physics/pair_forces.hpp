@@ -13,6 +13,7 @@
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
+#include "physics/bridge_batch.hpp"
 #include "physics/contact_batch.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -39,6 +40,7 @@ struct PairResults {
     std::vector<std::uint8_t> live;
     std::uint64_t live_list_build = ~std::uint64_t{0};
     ContactBatch touching;                 ///< this step's touching pairs
+    BridgeBatch bridged;                   ///< this step's bridged pairs (liquid runs)
     std::vector<std::uint32_t> candidates; ///< this step's pairs that touch or are live
     std::vector<std::uint32_t> incident;   ///< gather: one particle's active incident pairs
 };
@@ -72,6 +74,8 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     events.assign(n_pairs, BridgeEvent::none);
     ContactBatch& batch = results.touching;
     batch.clear(n_pairs);
+    BridgeBatch& bridges = results.bridged;
+    bridges.clear(liquid != nullptr ? n_pairs : 0);
     if (results.live_list_build != list.build_count() || results.live.size() != n_pairs) {
         results.live.resize(n_pairs);
         for (std::size_t p = 0; p < n_pairs; ++p) {
@@ -103,21 +107,6 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         return periodic ? grid.minimum_image(d) : d;
     };
 
-    // The capillary force of a bridged pair (d = x_i - x_j, dist2 = |d|^2), added to its result,
-    // or its rupture.
-    auto bridge = [&](std::size_t p, const Vec3& d, double dist2) {
-        const ContactHistory& h = hist[p];
-        const std::uint32_t i = first[p], j = second[p];
-        const double dist = std::sqrt(dist2), separation = dist - (radius[i] + radius[j]);
-        const double volume = h.bridge_volume();
-        if (bridge_ruptures(*liquid, volume, separation)) {
-            ev[p] = BridgeEvent::rupture;
-        } else {
-            const double R = bridge_radius(radius[i], radius[j]);
-            res[p].force_on_first -= (capillary_force(*liquid, R, volume, separation) / dist) * d;
-        }
-    };
-
     // 1a. the candidates, without branches: pairs that touch now or are live; the others (most
     //     listed pairs: apart, dry, history clear) exert nothing and keep their clear history
     std::size_t n_candidates = 0;
@@ -128,7 +117,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         n_candidates += static_cast<std::size_t>(touching | (live[p] != 0));
     }
 
-    // 1b. stage the touching candidates; treat the others (apart) at once
+    // 1b. stage the touching candidates and the bridges of the others (apart)
     for (std::size_t c = 0; c < n_candidates; ++c) {
         const std::uint32_t p = candidates[c], i = first[p], j = second[p];
         const Vec3 d = separation_vector(p);
@@ -147,26 +136,26 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         if (!h.wet) continue;
         active[p] = 1;  // apart, bridged
         res[p] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-        if (liquid != nullptr) bridge(p, d, dist2);
+        if (liquid != nullptr) bridges.add(p, to_lane(d), radius[i], radius[j], h.bridge_volume());
     }
 
-    // 1b. the contact law over the touching pairs
+    // 1c. the contact law over the touching pairs
     if constexpr (has_lane_evaluation<Law>::value) evaluate_contacts<Law>(batch, params, dt);
 
-    // 1c. results and springs back to the pairs' slots, then the bridges of touching pairs
+    // 1d. results and springs back to the pairs' slots; the bridges of touching pairs staged
     for (std::size_t k = 0; k < batch.size(); ++k) {
-        const std::uint32_t p = batch.pair[k];
+        const std::uint32_t p = batch.tag[k];
         ContactHistory& h = hist[p];
         PairResult& out = res[p];
         if constexpr (has_lane_evaluation<Law>::value) {
-            h.tangential_spring = to_vec3(batch.get(ContactBatch::tangential_spring, k));
-            h.rolling_spring = to_vec3(batch.get(ContactBatch::rolling_spring, k));
-            out.force_on_first = to_vec3(batch.get(ContactBatch::force_on_i, k));
-            out.torque_on_first = to_vec3(batch.get(ContactBatch::torque_on_i, k));
-            out.torque_on_second = to_vec3(batch.get(ContactBatch::torque_on_j, k));
+            h.tangential_spring = to_vec3(batch.get(ContactColumn::tangential_spring, k));
+            h.rolling_spring = to_vec3(batch.get(ContactColumn::rolling_spring, k));
+            out.force_on_first = to_vec3(batch.get(ContactColumn::force_on_i, k));
+            out.torque_on_first = to_vec3(batch.get(ContactColumn::torque_on_i, k));
+            out.torque_on_second = to_vec3(batch.get(ContactColumn::torque_on_j, k));
         } else {
             const std::uint32_t i = first[p], j = second[p];
-            const PairState state = make_sphere_pair_state(to_vec3(batch.get(ContactBatch::d, k)), v[i], v[j], omega[i],
+            const PairState state = make_sphere_pair_state(to_vec3(batch.get(ContactColumn::d, k)), v[i], v[j], omega[i],
                                                            omega[j], radius[i], radius[j], mass[i], mass[j], dt);
             const ContactForce f = Law::evaluate(state, params, h);
             out = {f.force_on_i, f.torque_on_i, f.torque_on_j};
@@ -174,11 +163,21 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         h.touching = true;
         if (liquid == nullptr) continue;
         if (h.wet) {
-            const Vec3 d = to_vec3(batch.get(ContactBatch::d, k));
-            bridge(p, d, d.squaredNorm());
+            bridges.add(p, batch.get(ContactColumn::d, k), radius[first[p]], radius[second[p]], h.bridge_volume());
         } else if (!h.formed_dry) {
             ev[p] = BridgeEvent::form;
         }
+    }
+    if (liquid == nullptr) return;
+
+    // 1e. the capillary forces, added to the pairs' results, or the ruptures
+    evaluate_bridges(bridges, *liquid);
+    for (std::size_t k = 0; k < bridges.size(); ++k) {
+        const std::uint32_t p = bridges.tag[k];
+        if (bridges.at(BridgeColumn::ruptures, k) != 0.0)
+            ev[p] = BridgeEvent::rupture;
+        else
+            res[p].force_on_first += to_vec3(bridges.get(BridgeColumn::force_on_first, k));
     }
 }
 

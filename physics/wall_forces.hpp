@@ -12,6 +12,7 @@
 // (find_wall_candidates, at each rebuild). No allocation. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
+#include "physics/contact_batch.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/walls.hpp"
 
@@ -44,21 +45,20 @@ inline void open_wall_contact(WallHistory& history) noexcept
     }
 }
 
-/// Contact of owned particle i with wall w (see the header), added to s.force[i], s.torque[i].
-template <class Law>
-inline void add_wall_contact(ParticleStore& s, std::size_t i, const Wall& wall, WallHistory& history,
-                             const typename Law::Params& p, double dt) noexcept
+/// PairState of owned particle i touching wall w, or false when it does not touch (then the
+/// mechanical history is reset).
+[[nodiscard]] inline bool wall_pair_state(const ParticleStore& s, std::size_t i, const Wall& wall, double dt,
+                                          WallHistory& history, PairState& state) noexcept
 {
     if (clear_of_wall(wall, s.x[i], s.radius[i])) {
         open_wall_contact(history);
-        return;
+        return false;
     }
     const WallContact c = wall_contact(wall, s.x[i], s.radius[i]);
     if (!c.touching) {
         open_wall_contact(history);
-        return;
+        return false;
     }
-    PairState state;
     state.normal = c.normal;
     state.overlap = c.overlap;
     state.branch_i = s.radius[i] - c.overlap;
@@ -68,6 +68,16 @@ inline void add_wall_contact(ParticleStore& s, std::size_t i, const Wall& wall, 
     state.r_eff = c.r_eff;
     state.m_eff = s.mass[i];
     state.dt = dt;
+    return true;
+}
+
+/// Contact of owned particle i with wall w (see the header), added to s.force[i], s.torque[i].
+template <class Law>
+void add_wall_contact(ParticleStore& s, std::size_t i, const Wall& wall, WallHistory& history,
+                      const typename Law::Params& p, double dt) noexcept
+{
+    PairState state;
+    if (!wall_pair_state(s, i, wall, dt, history, state)) return;
     const ContactForce f = Law::evaluate(state, p, history);
     history.touching = true;
     s.force[i] += f.force_on_i;
@@ -88,13 +98,37 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const typ
 }
 
 /// The same for the candidates of find_wall_candidates only (same result: the others are clear).
+/// With a lane law the touching candidates are staged in `scratch` and evaluated in one
+/// vectorised loop (physics/contact_batch.hpp); the sums into force and torque keep the
+/// candidates' order either way.
 template <class Law>
 void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std::vector<WallCandidate>& candidates,
-                     const typename Law::Params& p, double dt) noexcept
+                     const typename Law::Params& p, double dt, StateBatch& scratch) noexcept
 {
     static_assert(is_contact_law<Law>::value, "add_wall_forces needs a contact law");
-    for (const WallCandidate& c : candidates)
-        add_wall_contact<Law>(s, c.particle, walls[c.wall], s.wall_history[c.particle][c.wall], p, dt);
+    if constexpr (!has_lane_evaluation<Law>::value) {
+        for (const WallCandidate& c : candidates)
+            add_wall_contact<Law>(s, c.particle, walls[c.wall], s.wall_history[c.particle][c.wall], p, dt);
+    } else {
+        scratch.clear(candidates.size());
+        for (std::size_t k = 0; k < candidates.size(); ++k) {
+            const WallCandidate& c = candidates[k];
+            WallHistory& h = s.wall_history[c.particle][c.wall];
+            PairState state;
+            if (wall_pair_state(s, c.particle, walls[c.wall], dt, h, state))
+                scratch.add(static_cast<std::uint32_t>(k), state, h.tangential_spring, h.rolling_spring);
+        }
+        evaluate_states<Law>(scratch, p, dt);
+        for (std::size_t k = 0; k < scratch.size(); ++k) {
+            const WallCandidate& c = candidates[scratch.tag[k]];
+            WallHistory& h = s.wall_history[c.particle][c.wall];
+            h.tangential_spring = to_vec3(scratch.get(StateColumn::tangential_spring, k));
+            h.rolling_spring = to_vec3(scratch.get(StateColumn::rolling_spring, k));
+            h.touching = true;
+            s.force[c.particle] += to_vec3(scratch.get(StateColumn::force_on_i, k));
+            s.torque[c.particle] += to_vec3(scratch.get(StateColumn::torque_on_i, k));
+        }
+    }
 }
 
 }  // namespace wetdem::physics
