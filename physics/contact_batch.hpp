@@ -3,8 +3,8 @@
 // that the contact law runs over all of them in one loop the compiler vectorises: the law's
 // evaluate_lane (plain numbers, branch-free, physics/hertz_mindlin.hpp) is the loop body.
 //
-//   stage:    the pair loop appends each touching pair's d = x_i - x_j, v_i - v_j, omega_i,
-//             omega_j, radii, masses and its two springs (add)
+//   stage:    the pair loop writes each touching pair's d = x_i - x_j and tag, then v_i - v_j,
+//             omega_i, omega_j, radii, masses and its two springs (stage)
 //   evaluate: evaluate_contacts<Law> writes force_on_i, torque_on_i, torque_on_j and the
 //             updated springs into their columns, every contact on its own (no sums across
 //             contacts), so the bits are those of one contact evaluated alone
@@ -34,13 +34,11 @@ struct ContactColumn {
 class ContactBatch : public ColumnStore<ContactColumn::count> {
 public:
     using C = ContactColumn;
-    /// Appends the contact of list pair p.
-    void add(std::uint32_t p, const Lane3<double>& d_ij, const Lane3<double>& dv_ij, const Lane3<double>& w_i,
-             const Lane3<double>& w_j, double r_i, double r_j, double m_i, double m_j, const Lane3<double>& xi_t,
-             const Lane3<double>& xi_r) noexcept
+    /// Sets every column of contact k but d (the pair loop stages d and the tag first).
+    void stage(std::size_t k, const Lane3<double>& dv_ij, const Lane3<double>& w_i, const Lane3<double>& w_j,
+               double r_i, double r_j, double m_i, double m_j, const Lane3<double>& xi_t,
+               const Lane3<double>& xi_r) noexcept
     {
-        const std::size_t k = push(p);
-        put(C::d, k, d_ij);
         put(C::dv, k, dv_ij);
         put(C::omega_i, k, w_i);
         put(C::omega_j, k, w_j);

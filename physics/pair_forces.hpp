@@ -41,7 +41,7 @@ struct PairResults {
     std::uint64_t live_list_build = ~std::uint64_t{0};
     ContactBatch touching;                 ///< this step's touching pairs
     BridgeBatch bridged;                   ///< this step's bridged pairs (liquid runs)
-    std::vector<std::uint32_t> candidates; ///< this step's pairs that touch or are live
+    std::vector<std::uint32_t> apart_live; ///< this step's live pairs that are apart
     std::vector<std::uint32_t> incident;   ///< gather: one particle's active incident pairs
 };
 
@@ -85,7 +85,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         results.live_list_build = list.build_count();
     }
     std::fill(results.active.begin(), results.active.end(), std::uint8_t{0});
-    results.candidates.resize(n_pairs);
+    results.apart_live.resize(n_pairs);
     // Raw pointers: the stores below cannot then make the compiler reload the vectors' data
     // pointers in every iteration.
     const std::uint32_t* const first = list.first.data();
@@ -99,7 +99,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     PairResult* const res = results.value.data();
     std::uint8_t* const active = results.active.data();
     std::uint8_t* const live = results.live.data();
-    std::uint32_t* const candidates = results.candidates.data();
+    std::uint32_t* const apart_live = results.apart_live.data();
     BridgeEvent* const ev = events.data();
     const bool periodic = grid.any_periodic();
     auto separation_vector = [&](std::size_t p) {
@@ -107,36 +107,44 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         return periodic ? grid.minimum_image(d) : d;
     };
 
-    // 1a. the candidates, without branches: pairs that touch now or are live; the others (most
-    //     listed pairs: apart, dry, history clear) exert nothing and keep their clear history
-    std::size_t n_candidates = 0;
+    // 1a. without branches: the touching pairs (their d staged at once) and the live pairs that
+    //     are apart; the others (most listed pairs: apart, dry, history clear) exert nothing and
+    //     keep their clear history
+    batch.tag.resize(n_pairs);
+    std::uint32_t* const touching_pair = batch.tag.data();
+    const ColumnView staged = view(batch);
+    std::size_t n_touching = 0, n_apart = 0;
     for (std::size_t p = 0; p < n_pairs; ++p) {
-        const double reach = radius[first[p]] + radius[second[p]];
-        const bool touching = separation_vector(p).squaredNorm() < reach * reach;
-        candidates[n_candidates] = static_cast<std::uint32_t>(p);
-        n_candidates += static_cast<std::size_t>(touching | (live[p] != 0));
-    }
-
-    // 1b. stage the touching candidates and the bridges of the others (apart)
-    for (std::size_t c = 0; c < n_candidates; ++c) {
-        const std::uint32_t p = candidates[c], i = first[p], j = second[p];
         const Vec3 d = separation_vector(p);
-        const double reach = radius[i] + radius[j];
-        const double dist2 = d.squaredNorm();
+        const double reach = radius[first[p]] + radius[second[p]];
+        const bool touching = d.squaredNorm() < reach * reach;
+        staged.put(ContactColumn::d, n_touching, to_lane(d));
+        touching_pair[n_touching] = static_cast<std::uint32_t>(p);
+        apart_live[n_apart] = static_cast<std::uint32_t>(p);
+        n_touching += static_cast<std::size_t>(touching);
+        n_apart += static_cast<std::size_t>(!touching & (live[p] != 0));
+    }
+    batch.tag.resize(n_touching);
+
+    // 1b. stage the rest of the touching pairs; the live pairs apart open, their bridges staged
+    for (std::size_t k = 0; k < n_touching; ++k) {
+        const std::uint32_t p = touching_pair[k], i = first[p], j = second[p];
+        const ContactHistory& h = hist[p];
+        active[p] = 1;
+        live[p] = 1;
+        batch.stage(k, to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i], radius[j], mass[i],
+                    mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
+    }
+    for (std::size_t c = 0; c < n_apart; ++c) {
+        const std::uint32_t p = apart_live[c];
         ContactHistory& h = hist[p];
-        if (dist2 < reach * reach) {
-            active[p] = 1;
-            live[p] = 1;
-            batch.add(p, to_lane(d), to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i],
-                      radius[j], mass[i], mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
-            continue;
-        }
         if (h.touching || h.formed_dry) open_contact(h);
         live[p] = h.wet;
         if (!h.wet) continue;
         active[p] = 1;  // apart, bridged
         res[p] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
-        if (liquid != nullptr) bridges.add(p, to_lane(d), radius[i], radius[j], h.bridge_volume());
+        if (liquid != nullptr)
+            bridges.add(p, to_lane(separation_vector(p)), radius[first[p]], radius[second[p]], h.bridge_volume());
     }
 
     // 1c. the contact law over the touching pairs
