@@ -58,6 +58,24 @@ void NeighborList::build(const ParticleStore& store, const CellGrid& grid, doubl
         second.push_back(i_first ? j : i);
     }
 
+    // Pairs of two owned particles first (stable: each part keeps the build order).
+    {
+        std::vector<std::uint32_t> f, g;
+        f.reserve(first.size());
+        g.reserve(first.size());
+        for (int ghost_part = 0; ghost_part < 2; ++ghost_part) {
+            for (std::size_t p = 0; p < first.size(); ++p) {
+                const bool with_ghost = first[p] >= n_owned || second[p] >= n_owned;
+                if (with_ghost != (ghost_part == 1)) continue;
+                f.push_back(first[p]);
+                g.push_back(second[p]);
+            }
+            if (ghost_part == 0) num_local_ = f.size();
+        }
+        first.swap(f);
+        second.swap(g);
+    }
+
     // Incidence of owned particles, sorted by partner gid.
     offset.assign(n_owned + 1, 0);
     for (std::size_t p = 0; p < first.size(); ++p) {

@@ -32,6 +32,9 @@ public:
                const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra = {});
 
     [[nodiscard]] std::size_t num_pairs() const noexcept { return first.size(); }
+    /// Pairs 0 .. num_local_pairs() - 1 join two owned particles, the others an owned particle
+    /// and a ghost: the local ones can be evaluated before the ghosts are updated.
+    [[nodiscard]] std::size_t num_local_pairs() const noexcept { return num_local_; }
     /// How many times build() has run: pair p means the same pair until this changes.
     [[nodiscard]] std::uint64_t build_count() const noexcept { return builds_; }
 
@@ -45,6 +48,7 @@ public:
 
 private:
     std::uint64_t builds_ = 0;
+    std::size_t num_local_ = 0;
     std::vector<std::uint32_t> cell_start_, cell_items_, cell_of_;  // binning scratch, reused
 };
 

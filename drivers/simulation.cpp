@@ -124,7 +124,7 @@ void Simulation::advance()
         rebuild(forced || imbalance_ > spec_.parallel.rebalance_threshold);
         timer_.mark(Phase::Rebuild);
     } else {
-        halo_.update(store_);
+        halo_.start_update(store_);  // finished inside compute_forces, after the owned-owned pairs
         timer_.mark(Phase::Halo);
     }
     compute_forces();
@@ -143,7 +143,11 @@ void Simulation::compute_forces()
         [this](const auto& model) {
             using Law = typename std::decay_t<decltype(model)>::Law;
             physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &*liquid_ : nullptr, dt_,
-                                         pair_history_, pair_results_, events_);
+                                         pair_history_, pair_results_, events_, [this] {
+                                             timer_.mark(Phase::Pairs);
+                                             halo_.finish_update(store_);
+                                             timer_.mark(Phase::Halo);
+                                         });
             timer_.mark(Phase::Pairs);
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Gather);

@@ -64,7 +64,7 @@ void Halo::build(ParticleStore& store, const CellGrid& grid, const std::vector<i
     for (std::size_t k = 0; k < recv_ranks_.size(); ++k) recv_buf_[k].resize(recv_count_[k] * update_bytes_);
 }
 
-void Halo::update(ParticleStore& store) const
+void Halo::start_update(ParticleStore& store) const
 {
     constexpr int tag = 7002;
     requests_.clear();
@@ -82,6 +82,13 @@ void Halo::update(ParticleStore& store) const
                             comm_, &requests_.back()),
                   "MPI_Isend");
     }
+    update_pending_ = true;
+}
+
+void Halo::finish_update(ParticleStore& store) const
+{
+    if (!update_pending_) return;
+    update_pending_ = false;
     check_mpi(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
     for (std::size_t k = 0; k < recv_ranks_.size(); ++k) {
         std::size_t offset = 0;

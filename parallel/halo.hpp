@@ -25,7 +25,16 @@ public:
 
     /// \pre build() was called and owned particles were not reordered since
     /// \post every ghost holds its owner's current position, velocity, angular velocity and film.
-    void update(ParticleStore& store) const;
+    void update(ParticleStore& store) const
+    {
+        start_update(store);
+        finish_update(store);
+    }
+    /// update() in two halves, so that work on owned particles only can run while the messages
+    /// travel: start_update packs and posts them, finish_update waits and unpacks (a no-op when
+    /// nothing was started). Ghost fields must not be read in between.
+    void start_update(ParticleStore& store) const;
+    void finish_update(ParticleStore& store) const;
 
     /// Sends to_owner[k] to ghost_source_ranks()[k] (the owners of this rank's ghosts) and
     /// returns, concatenated in rank order, what the ranks holding this rank's particles as
@@ -48,6 +57,7 @@ private:
     std::size_t update_bytes_ = 0;
     mutable std::vector<std::vector<std::byte>> send_buf_, recv_buf_;
     mutable std::vector<MPI_Request> requests_;
+    mutable bool update_pending_ = false;
 };
 
 }  // namespace wetdem::parallel

@@ -19,6 +19,7 @@
 #include "physics/liquid_bridge.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace wetdem::physics {
@@ -60,12 +61,14 @@ inline void open_contact(ContactHistory& h) noexcept
 /// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged in results.touching and
 /// evaluated together (physics/contact_batch.hpp) when the law has a lane form, else one by one.
 /// Between two calls with the same list build the history may change only by the liquid events
-/// (see PairResults::live).
+/// (see PairResults::live). `between` runs once the pairs of two owned particles are done and
+/// before any ghost is read (the ghosts' halo update can finish there).
 /// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
                     const typename Law::Params& params, const LiquidBridgeParams* liquid, double dt,
-                    std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events)
+                    std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events,
+                    const std::function<void()>& between = {})
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
@@ -109,32 +112,39 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
 
     // 1a. without branches: the touching pairs (their d staged at once) and the live pairs that
     //     are apart; the others (most listed pairs: apart, dry, history clear) exert nothing and
-    //     keep their clear history
+    //     keep their clear history. 1b. the rest of the touching pairs staged. First for the
+    //     pairs of two owned particles, then (after `between`, e.g. the ghosts' update) the others.
     batch.tag.resize(n_pairs);
     std::uint32_t* const touching_pair = batch.tag.data();
     const ColumnView staged = view(batch);
     std::size_t n_touching = 0, n_apart = 0;
-    for (std::size_t p = 0; p < n_pairs; ++p) {
-        const Vec3 d = separation_vector(p);
-        const double reach = radius[first[p]] + radius[second[p]];
-        const bool touching = d.squaredNorm() < reach * reach;
-        staged.put(ContactColumn::d, n_touching, to_lane(d));
-        touching_pair[n_touching] = static_cast<std::uint32_t>(p);
-        apart_live[n_apart] = static_cast<std::uint32_t>(p);
-        n_touching += static_cast<std::size_t>(touching);
-        n_apart += static_cast<std::size_t>(!touching & (live[p] != 0));
-    }
+    auto classify_and_stage = [&](std::size_t p_begin, std::size_t p_end) {
+        const std::size_t k_begin = n_touching;
+        for (std::size_t p = p_begin; p < p_end; ++p) {
+            const Vec3 d = separation_vector(p);
+            const double reach = radius[first[p]] + radius[second[p]];
+            const bool touching = d.squaredNorm() < reach * reach;
+            staged.put(ContactColumn::d, n_touching, to_lane(d));
+            touching_pair[n_touching] = static_cast<std::uint32_t>(p);
+            apart_live[n_apart] = static_cast<std::uint32_t>(p);
+            n_touching += static_cast<std::size_t>(touching);
+            n_apart += static_cast<std::size_t>(!touching & (live[p] != 0));
+        }
+        for (std::size_t k = k_begin; k < n_touching; ++k) {
+            const std::uint32_t p = touching_pair[k], i = first[p], j = second[p];
+            const ContactHistory& h = hist[p];
+            active[p] = 1;
+            live[p] = 1;
+            batch.stage(k, to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i], radius[j],
+                        mass[i], mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
+        }
+    };
+    classify_and_stage(0, list.num_local_pairs());
+    if (between) between();
+    classify_and_stage(list.num_local_pairs(), n_pairs);
     batch.tag.resize(n_touching);
 
-    // 1b. stage the rest of the touching pairs; the live pairs apart open, their bridges staged
-    for (std::size_t k = 0; k < n_touching; ++k) {
-        const std::uint32_t p = touching_pair[k], i = first[p], j = second[p];
-        const ContactHistory& h = hist[p];
-        active[p] = 1;
-        live[p] = 1;
-        batch.stage(k, to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i], radius[j], mass[i],
-                    mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
-    }
+    // 1c. the live pairs apart open; their bridges staged
     for (std::size_t c = 0; c < n_apart; ++c) {
         const std::uint32_t p = apart_live[c];
         ContactHistory& h = hist[p];
@@ -147,10 +157,10 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
             bridges.add(p, to_lane(separation_vector(p)), radius[first[p]], radius[second[p]], h.bridge_volume());
     }
 
-    // 1c. the contact law over the touching pairs
+    // 1d. the contact law over the touching pairs
     if constexpr (has_lane_evaluation<Law>::value) evaluate_contacts<Law>(batch, params, dt);
 
-    // 1d. results and springs back to the pairs' slots; the bridges of touching pairs staged
+    // 1e. results and springs back to the pairs' slots; the bridges of touching pairs staged
     for (std::size_t k = 0; k < batch.size(); ++k) {
         const std::uint32_t p = batch.tag[k];
         ContactHistory& h = hist[p];
@@ -178,7 +188,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     }
     if (liquid == nullptr) return;
 
-    // 1e. the capillary forces, added to the pairs' results, or the ruptures
+    // 1f. the capillary forces, added to the pairs' results, or the ruptures
     evaluate_bridges(bridges, *liquid);
     for (std::size_t k = 0; k < bridges.size(); ++k) {
         const std::uint32_t p = bridges.tag[k];
