@@ -28,6 +28,7 @@ struct ContactColumn {
         force_on_i = 18, torque_on_i = 21, torque_on_j = 24,
         radius_i = 27, radius_j, mass_i, mass_j, count
     };
+    static constexpr bool two_bodies = true;  ///< torque_on_j is a column
 };
 
 /// The touching pairs of a step; tag = the list pair.
@@ -57,28 +58,39 @@ struct has_lane_evaluation : std::false_type {};
 template <class Law>
 struct has_lane_evaluation<Law, std::void_t<decltype(&Law::evaluate_lane)>> : std::true_type {};
 
-/// The evaluate pass over every contact of the batch (see the header).
-template <class Law>
-void evaluate_contacts(ContactBatch& b, const typename Law::Params& params, double dt) noexcept
+/// The law over every item of a column store whose Columns name tangential_spring,
+/// rolling_spring, force_on_i and torque_on_i (and torque_on_j when Columns::two_bodies):
+/// state(col, k) gives item k's LanePairState. One loop, vectorised.
+template <class Law, class Columns, class Store, class StateOf>
+void evaluate_lane_law(Store& b, const typename Law::Params& params, double dt, StateOf state) noexcept
 {
-    static_assert(has_lane_evaluation<Law>::value, "evaluate_contacts needs Law::evaluate_lane");
-    using C = ContactColumn;
+    static_assert(has_lane_evaluation<Law>::value, "the vectorised loops need Law::evaluate_lane");
+    using C = Columns;
     const std::size_t n = b.size();
     const ColumnView col = view(b);
     // Every column is read and written at index k only: no dependence between iterations.
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
-        const LanePairState s = sphere_pair_state(col.get(C::d, k), col.get(C::dv, k), col.get(C::omega_i, k),
-                                                  col.get(C::omega_j, k), col(C::radius_i, k), col(C::radius_j, k),
-                                                  col(C::mass_i, k), col(C::mass_j, k));
+        const LanePairState s = state(col, k);
         Lane3<double> xi_t = col.get(C::tangential_spring, k), xi_r = col.get(C::rolling_spring, k);
         const LaneContactForce f = Law::evaluate_lane(s, params, dt, xi_t, xi_r);
         col.put(C::tangential_spring, k, xi_t);
         col.put(C::rolling_spring, k, xi_r);
         col.put(C::force_on_i, k, f.force_on_i);
         col.put(C::torque_on_i, k, f.torque_on_i);
-        col.put(C::torque_on_j, k, f.torque_on_j);
+        if constexpr (C::two_bodies) col.put(C::torque_on_j, k, f.torque_on_j);
     }
+}
+
+/// The evaluate pass over every contact of the batch (see the header).
+template <class Law>
+void evaluate_contacts(ContactBatch& b, const typename Law::Params& params, double dt) noexcept
+{
+    using C = ContactColumn;
+    evaluate_lane_law<Law, C>(b, params, dt, [](const ColumnView& col, std::size_t k) {
+        return sphere_pair_state(col.get(C::d, k), col.get(C::dv, k), col.get(C::omega_i, k), col.get(C::omega_j, k),
+                                 col(C::radius_i, k), col(C::radius_j, k), col(C::mass_i, k), col(C::mass_j, k));
+    });
 }
 
 /// Columns of a contact given by its PairState (walls: j is the wall).
@@ -88,6 +100,7 @@ struct StateColumn {
         force_on_i = 15, torque_on_i = 18,
         overlap = 21, r_eff, m_eff, branch_i, branch_j, count
     };
+    static constexpr bool two_bodies = false;
 };
 
 /// Contacts staged by their PairState, e.g. the touching (particle, wall) pairs of a step; the
@@ -115,22 +128,12 @@ public:
 template <class Law>
 void evaluate_states(StateBatch& b, const typename Law::Params& params, double dt) noexcept
 {
-    static_assert(has_lane_evaluation<Law>::value, "evaluate_states needs Law::evaluate_lane");
     using C = StateColumn;
-    const std::size_t n = b.size();
-    const ColumnView col = view(b);
-#pragma GCC ivdep
-    for (std::size_t k = 0; k < n; ++k) {
-        const LanePairState s{col.get(C::normal, k), col(C::overlap, k),  col.get(C::v_contact, k),
-                              col.get(C::omega_rel, k), col(C::r_eff, k), col(C::m_eff, k),
-                              col(C::branch_i, k),      col(C::branch_j, k)};
-        Lane3<double> xi_t = col.get(C::tangential_spring, k), xi_r = col.get(C::rolling_spring, k);
-        const LaneContactForce f = Law::evaluate_lane(s, params, dt, xi_t, xi_r);
-        col.put(C::tangential_spring, k, xi_t);
-        col.put(C::rolling_spring, k, xi_r);
-        col.put(C::force_on_i, k, f.force_on_i);
-        col.put(C::torque_on_i, k, f.torque_on_i);
-    }
+    evaluate_lane_law<Law, C>(b, params, dt, [](const ColumnView& col, std::size_t k) {
+        return LanePairState{col.get(C::normal, k),    col(C::overlap, k), col.get(C::v_contact, k),
+                             col.get(C::omega_rel, k), col(C::r_eff, k),   col(C::m_eff, k),
+                             col(C::branch_i, k),      col(C::branch_j, k)};
+    });
 }
 
 }  // namespace wetdem::physics
