@@ -333,10 +333,11 @@ def cmd_report(args):
     if meta.get("state"):
         L.append("- Start state of the last run: %s" % meta["state"])
     if any(k[0] == "wetdem wet" for k in stats):
-        L.append("- wetdem wet: the same drum and start state with `drivers/cases/drum_wet.toml` (liquid")
-        L.append("  bridges with the Willett force, migration, beta = 0.6, C_D = 0.5, no wall bridges); the")
-        L.append("  state CSV has no `film` column, so every particle starts with the case's film of 5 % of")
-        L.append("  its volume and bridges form at the existing contacts in the first steps of the window.")
+        L.append("- wetdem wet: the same drum with `drivers/cases/drum_wet.toml` (liquid bridges with the")
+        L.append("  Willett force, migration, beta = 0.6, C_D = 0.5, no wall bridges); every particle starts")
+        L.append("  from the state CSV with the case's film of 5 % of its volume. By default the wet drum first")
+        L.append("  turns for 0.5 s (`--wet-spinup`) and every wet window restarts from that run's checkpoint,")
+        L.append("  so the bridges have built up; \"wetdem wet started from\" and the Notes say which it was.")
     for c in codes:
         st = sorted({r.get("start_state") or "?" for r in rows if r["code"] == c})
         L.append("- %s started from: %s" % (c, ", ".join("`%s`" % x for x in st)))
