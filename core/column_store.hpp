@@ -1,6 +1,6 @@
 #pragma once
 // Numbers of many items stored column by column (structure of arrays): column c of item k is
-// data()[c * stride() + k]. Loops that read and write each column at index k only are what the
+// view()(c, k). Loops that read and write each column at index k only are what the
 // compiler vectorises (physics/contact_batch.hpp, physics/bridge_batch.hpp). Each item also
 // carries a 32-bit tag (e.g. the list pair it belongs to). The storage grows to the largest
 // capacity asked for and is then reused: no allocation once a run has settled.
@@ -11,6 +11,24 @@
 #include <vector>
 
 namespace wetdem {
+
+/// Column access inside a vectorised loop: raw pointer and stride, no bounds, no aliasing checks.
+struct ColumnView {
+    double* col;
+    std::size_t stride;
+    [[nodiscard]] double& operator()(std::size_t c, std::size_t k) const noexcept { return col[c * stride + k]; }
+    /// Columns c, c + 1, c + 2 of item k as a 3-vector.
+    [[nodiscard]] Lane3<double> get(std::size_t c, std::size_t k) const noexcept
+    {
+        return {(*this)(c, k), (*this)(c + 1, k), (*this)(c + 2, k)};
+    }
+    void put(std::size_t c, std::size_t k, const Lane3<double>& v) const noexcept
+    {
+        (*this)(c, k) = v.x;
+        (*this)(c + 1, k) = v.y;
+        (*this)(c + 2, k) = v.z;
+    }
+};
 
 template <std::size_t NumColumns>
 class ColumnStore {
@@ -33,21 +51,16 @@ public:
         return tag.size() - 1;
     }
 
-    [[nodiscard]] double& at(std::size_t column, std::size_t k) noexcept { return data_[column * stride_ + k]; }
+    /// Column c of item k is view()(c, k) (the form the vectorised loops use).
+    [[nodiscard]] ColumnView view() noexcept { return {data_.data(), stride_}; }
+    [[nodiscard]] double& at(std::size_t column, std::size_t k) noexcept { return view()(column, k); }
     [[nodiscard]] double at(std::size_t column, std::size_t k) const noexcept { return data_[column * stride_ + k]; }
     /// Columns column, column + 1, column + 2 of item k as a 3-vector.
     [[nodiscard]] Lane3<double> get(std::size_t column, std::size_t k) const noexcept
     {
         return {at(column, k), at(column + 1, k), at(column + 2, k)};
     }
-    void put(std::size_t column, std::size_t k, const Lane3<double>& v) noexcept
-    {
-        at(column, k) = v.x;
-        at(column + 1, k) = v.y;
-        at(column + 2, k) = v.z;
-    }
-    [[nodiscard]] double* data() noexcept { return data_.data(); }
-    [[nodiscard]] std::size_t stride() const noexcept { return stride_; }
+    void put(std::size_t column, std::size_t k, const Lane3<double>& v) noexcept { view().put(column, k, v); }
 
     std::vector<std::uint32_t> tag;  ///< one per item
 
@@ -55,25 +68,5 @@ private:
     std::vector<double> data_;
     std::size_t stride_ = 0;
 };
-
-/// Column access inside a vectorised loop: raw pointer and stride, no bounds, no aliasing checks.
-struct ColumnView {
-    double* col;
-    std::size_t stride;
-    [[nodiscard]] double& operator()(std::size_t c, std::size_t k) const noexcept { return col[c * stride + k]; }
-    [[nodiscard]] Lane3<double> get(std::size_t c, std::size_t k) const noexcept
-    {
-        return {col[c * stride + k], col[(c + 1) * stride + k], col[(c + 2) * stride + k]};
-    }
-    void put(std::size_t c, std::size_t k, const Lane3<double>& v) const noexcept
-    {
-        col[c * stride + k] = v.x;
-        col[(c + 1) * stride + k] = v.y;
-        col[(c + 2) * stride + k] = v.z;
-    }
-};
-
-template <std::size_t N>
-[[nodiscard]] inline ColumnView view(ColumnStore<N>& s) noexcept { return {s.data(), s.stride()}; }
 
 }  // namespace wetdem

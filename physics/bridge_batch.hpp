@@ -37,7 +37,7 @@ inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) n
 {
     using C = BridgeColumn;
     const std::size_t n = b.size();
-    const ColumnView col = view(b);
+    const ColumnView col = b.view();
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
         const Lane3<double> d = col.get(C::d, k);

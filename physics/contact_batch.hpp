@@ -67,7 +67,7 @@ void evaluate_lane_law(Store& b, const typename Law::Params& params, double dt, 
     static_assert(has_lane_evaluation<Law>::value, "the vectorised loops need Law::evaluate_lane");
     using C = Columns;
     const std::size_t n = b.size();
-    const ColumnView col = view(b);
+    const ColumnView col = b.view();
     // Every column is read and written at index k only: no dependence between iterations.
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {

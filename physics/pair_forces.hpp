@@ -116,7 +116,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     //     pairs of two owned particles, then (after `between`, e.g. the ghosts' update) the others.
     batch.tag.resize(n_pairs);
     std::uint32_t* const touching_pair = batch.tag.data();
-    const ColumnView staged = view(batch);
+    const ColumnView staged = batch.view();
     std::size_t n_touching = 0, n_apart = 0;
     auto classify_and_stage = [&](std::size_t p_begin, std::size_t p_end) {
         const std::size_t k_begin = n_touching;
