@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(wetdem LANGUAGES C CXX)   # C is needed by FindHDF5 COMPONENTS C
+project(wetdem VERSION 0.1.0 LANGUAGES C CXX)   # C is needed by FindHDF5 COMPONENTS C
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,7 +50,14 @@ endif()
 
 # One library per layer; the link graph enforces the direction core <- physics, core <- parallel <- io.
 file(GLOB core_sources CONFIGURE_DEPENDS core/*.cpp)
-add_library(wetdem_core STATIC ${core_sources})
+# Provenance (core/build_info.hpp): the version and git commit, regenerated at every build.
+set(build_info_source ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(wetdem_build_info ALL
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${build_info_source}
+                          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+                  BYPRODUCTS ${build_info_source} VERBATIM)
+add_library(wetdem_core STATIC ${core_sources} ${build_info_source})
+add_dependencies(wetdem_core wetdem_build_info)
 target_link_libraries(wetdem_core PUBLIC Eigen3::Eigen wetdem_flags)
 
 file(GLOB physics_sources CONFIGURE_DEPENDS physics/*.cpp)

@@ -1,5 +1,6 @@
 #include "drivers/run.hpp"
 
+#include "core/build_info.hpp"
 #include "drivers/observer.hpp"
 #include "drivers/run_summary.hpp"
 #include "drivers/simulation.hpp"
@@ -119,6 +120,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     io::SimulationSpec spec;
     std::optional<io::CheckpointState> checkpoint;
     std::vector<std::string> overrides = cl.overrides;  // every --set of the run, restarts included
+    std::vector<std::string> run_commits;               // every binary that advanced the run
     if (restarting) {
         if (!cl.case_path.empty())
             throw io::CaseError("--restart takes the case from the checkpoint: give no case file '" + cl.case_path +
@@ -128,12 +130,14 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         spec = io::case_from_checkpoint(*checkpoint, cl.restart, cl.overrides);
         overrides = checkpoint->overrides;
         overrides.insert(overrides.end(), cl.overrides.begin(), cl.overrides.end());
+        run_commits = checkpoint->run_commits;
         if (spec.time.dt != checkpoint->dt)
             throw io::CaseError("--restart " + cl.restart + ": time.dt cannot change at a restart (the checkpoint's is " +
                                 short_number(checkpoint->dt) + " s)");
     } else {
         spec = io::load_case(cl.case_path, cl.overrides);
     }
+    if (run_commits.empty() || run_commits.back() != build_commit_label()) run_commits.push_back(build_commit_label());
     if (cl.end_time) {
         if (!(*cl.end_time >= 0.0)) throw io::CaseError("--end-time must be >= 0");
         spec.time.end_time = *cl.end_time;
@@ -221,6 +225,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         const double t0 = wall_clock();
         io::CheckpointState state = sim.checkpoint_state();
         state.overrides = overrides;
+        state.run_commits = run_commits;
         if (const physics::MapAccumulator* maps = observer.maps()) {
             state.map_sums = maps->sums();
             parallel::allreduce(state.map_sums, parallel::Op::Sum, comm);
@@ -275,6 +280,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         write_row(0.0);
         observe();
     }
+    if (rank == 0) std::printf("%s: %s\n", build_description().c_str(), restarting ? ("resuming " + cl.restart).c_str() : cl.case_path.c_str());
     StopSignals stop_signals;
     sim.watch_stop_flag(&g_stop_signal);
     const double start = wall_clock();
@@ -323,6 +329,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     figures.wall_seconds = wall_seconds;
     figures.particle_steps_per_second = total_particles * steps_run / std::max(wall_seconds, 1e-9);
     figures.imbalance = imbalance;
+    figures.run_commits = run_commits;
     figures.angle = window_stats(angle_times, angles, observer.angle_window_start());
     observer.write_maps(sim, cl.out_dir + "/maps.h5");  // drum runs only
     const std::vector<io::SummaryEntry> summary = run_summary(sim, observer, figures);

@@ -1,5 +1,6 @@
 #include "drivers/run_summary.hpp"
 
+#include "core/build_info.hpp"
 #include "parallel/comm.hpp"
 #include "physics/dimensionless.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -20,7 +21,15 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const double r = spec.particle.radius;
     const bool wet = sim.wet();
     const bool drum = spec.scenario == io::Scenario::Drum;
+    std::string commits;
+    for (const std::string& c : f.run_commits) commits += (commits.empty() ? "" : " ") + c;
     return {
+        // provenance (core/build_info.hpp): the binary that wrote this file, and every binary that
+        // advanced the run (restarts included)
+        {"wetdem_version", build_info().version},
+        {"git_commit", build_info().git_commit},
+        {"git_tree_modified", build_info().tree_modified},
+        {"run_commits", commits},
         {"scenario", drum ? "drum" : "box"},
         {"contact_model", spec.contact_model == io::ContactModel::HertzMindlin ? "hertz_mindlin" : "linear"},
         {"ranks", parallel::size(comm)},

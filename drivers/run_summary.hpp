@@ -15,6 +15,7 @@ struct RunFigures {
     double particle_steps_per_second = 0.0;
     double imbalance = 1.0;
     WindowStats angle;  ///< angle of repose over its window
+    std::vector<std::string> run_commits;  ///< commits of the binaries that made the run, oldest first
 };
 
 /// The summary entries: run, performance, liquid, the case's dimensionless groups and the

@@ -315,6 +315,8 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "creator", std::string("wetdem"), status);
     h5::write_attribute(root, "kind", std::string("checkpoint"), status);
     h5::write_attribute(root, "format_version", k_checkpoint_format_version, status);
+    h5::write_provenance_attributes(root, status);
+    h5::write_attribute(root, "run_commits", join_lines(state.run_commits), status);
     h5::write_attribute(root, "step", state.step, status);
     h5::write_attribute(root, "time", state.time, status);
     h5::write_attribute(root, "dt", state.dt, status);
@@ -424,6 +426,7 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     state.case_text = h5::read_string_attribute(root, "case_text").value_or("");
     state.case_dir = h5::read_string_attribute(root, "case_dir").value_or("");
     state.overrides = split_lines(h5::read_string_attribute(root, "case_overrides").value_or(""));
+    state.run_commits = split_lines(h5::read_string_attribute(root, "run_commits").value_or(""));  // optional
     state.total_particles = h5::read_uint_attribute(root, "particles").value_or(0);
     state.total_contacts = h5::read_uint_attribute(root, "contacts").value_or(0);
 

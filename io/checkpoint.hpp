@@ -8,7 +8,8 @@
 //      liquid_initial (m^3, for the drift audit), wall_angle (rad), wall_angular_velocity
 //      (rad/s, 3), case_text, case_dir, case_overrides (the --set strings, one a line),
 //      particles, contacts (counts), ranks (that wrote it), walls (W, of the case),
-//      random_state, units
+//      random_state, units, wetdem_version, git_commit (of the binary that wrote it),
+//      run_commits (every binary that advanced the run, one commit a line, oldest first)
 //   /particles/id (N) uint64 ascending, position velocity angular_velocity force torque
 //      x_at_build (N, 3), radius mass inertia film (N)
 //   /particles/wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first,
@@ -69,6 +70,9 @@ struct CheckpointState {
     std::string case_text;            ///< SimulationSpec::case_text
     std::string case_dir;             ///< SimulationSpec::case_dir
     std::vector<std::string> overrides;  ///< --set strings of the run (and of earlier restarts)
+    /// Commits (build_commit_label) of the binaries that advanced the run so far, oldest first;
+    /// absent in checkpoints written before provenance was recorded (then empty).
+    std::vector<std::string> run_commits;
     int walls = k_max_walls;          ///< walls of the case: wall histories are stored for these only
     CheckpointParticles particles;
     std::vector<ContactRecord> contacts;

@@ -1,5 +1,7 @@
 #include "io/command_line.hpp"
 
+#include "core/build_info.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -31,6 +33,7 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
         ->type_name("FILE")
         ->check(CLI::ExistingFile);
     app.add_flag("--profile", cl.profile, "print a timing breakdown at the end");
+    app.set_version_flag("--version", build_description(), "print the version and the git commit of this build, then exit");
 
     try {
         app.parse(argc, argv);

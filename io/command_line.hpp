@@ -2,6 +2,7 @@
 // The wetdem command line:
 //   wetdem CASE.toml [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
 //   wetdem --restart CHECKPOINT.h5 [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
+//   wetdem --version
 #include <optional>
 #include <string>
 #include <vector>

@@ -3,6 +3,8 @@
 // per dataset (see hdf5_common.hpp).
 #include "io/hdf5_common.hpp"
 
+#include "core/build_info.hpp"
+
 #include "core/keyed_random.hpp"
 #include "parallel/comm.hpp"
 
@@ -330,6 +332,12 @@ void write_attribute(hid_t obj, const std::string& name, const std::string& valu
     status.check(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), "H5Tset_strpad");
     status.check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "H5Tset_cset");
     write_scalar_attribute(obj, name, type.get(), type.get(), value.c_str(), {}, status);
+}
+
+void write_provenance_attributes(hid_t obj, H5Status& status)
+{
+    write_attribute(obj, "wetdem_version", std::string(build_info().version), status);
+    write_attribute(obj, "git_commit", build_commit_label(), status);
 }
 
 std::optional<double> read_double_attribute(hid_t obj, const std::string& name)

@@ -92,6 +92,9 @@ void write_attribute(hid_t obj, const std::string& name, std::int64_t value, H5S
 void write_attribute(hid_t obj, const std::string& name, std::uint64_t value, H5Status& status);
 void write_attribute(hid_t obj, const std::string& name, const std::string& value, H5Status& status);
 void write_attribute(hid_t obj, const std::string& name, const std::vector<double>& value, H5Status& status);
+/// The provenance attributes of every file wetdem writes: `wetdem_version`, `git_commit` (the
+/// hash the binary was built from, "+modified" appended for a modified tree; core/build_info.hpp).
+void write_provenance_attributes(hid_t obj, H5Status& status);
 /// Reads an attribute; nothing when it is missing or of another kind (no failure is noted).
 [[nodiscard]] std::optional<double> read_double_attribute(hid_t obj, const std::string& name);
 [[nodiscard]] std::optional<std::int64_t> read_int_attribute(hid_t obj, const std::string& name);

@@ -47,6 +47,7 @@ SnapshotCounts write_snapshot(const std::string& path, const std::vector<Snapsho
     h5::write_attribute(root, "creator", std::string("wetdem"), status);
     h5::write_attribute(root, "kind", std::string("snapshot"), status);
     h5::write_attribute(root, "format_version", k_snapshot_format_version, status);
+    h5::write_provenance_attributes(root, status);
     h5::write_attribute(root, "time", info.time, status);
     h5::write_attribute(root, "step", info.step, status);
     h5::write_attribute(root, "dt", info.dt, status);

@@ -7,7 +7,8 @@
 // File layout (units SI; every dataset has a "units" and a "checksum" attribute):
 //   /                      attributes: creator = "wetdem", kind = "snapshot", format_version,
 //                          time (s), step, dt (s), wall_angle (rad), units, case_text,
-//                          particles, contacts (counts), ranks (that wrote it)
+//                          particles, contacts (counts), ranks (that wrote it),
+//                          wetdem_version, git_commit (of the binary, core/build_info.hpp)
 //   /particles/id          (N)    int64, ascending
 //   /particles/position    (N, 3) m            /particles/velocity          (N, 3) m/s
 //   /particles/angular_velocity (N, 3) rad/s   /particles/force             (N, 3) N

@@ -172,6 +172,12 @@ _io4_error_test(case_too 2 "give no case file" ${_io4_dir}/drum_spun.toml --rest
                 --out ${_io4_out}/bad/o)
 _io4_error_test(end_before 2 "lies before the checkpoint" --restart ${_io4_out}/bad/good.h5 --end-time 1e-5
                 --out ${_io4_out}/bad/o)
+# Provenance (issue #12): --version, and the commit in summary.json, snapshots and checkpoints.
+add_test(NAME io4_provenance
+         COMMAND ${_io4_dir}/provenance.sh ${_io4_tools} --case ${_io4_dir}/drum_spun.toml
+                 --source ${PROJECT_SOURCE_DIR} --out ${_io4_out}/provenance)
+set_tests_properties(io4_provenance PROPERTIES PROCESSORS 2 PASS_REGULAR_EXPRESSION "provenance.sh: OK")
+list(APPEND _io4_tests io4_provenance)
 set_tests_properties(${_io4_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 300)
 # ==============================================================================================
 # END issue #4
