@@ -73,5 +73,10 @@ target_link_libraries(wetdem_drivers PUBLIC wetdem_physics wetdem_parallel wetde
 add_executable(wetdem drivers/main.cpp)
 target_link_libraries(wetdem PRIVATE wetdem_drivers)
 
+# wetdem_angle: wetdem's angle-of-repose routine applied to particle frames (other codes' dumps,
+# wetdem's snapshots) for the cross-code comparison of validation/peers/.
+add_executable(wetdem_angle tools/wetdem_angle.cpp)
+target_link_libraries(wetdem_angle PRIVATE wetdem_physics CLI11::CLI11)
+
 enable_testing()
 add_subdirectory(tests)

@@ -27,7 +27,7 @@ Observer::Observer(const Simulation& sim)
     const double interval = o.map_interval > 0.0 ? o.map_interval : spec.time.output_interval;
     map_every_ = std::max<std::int64_t>(1, std::llround(interval / spec.time.dt));
     if (spec.scenario != io::Scenario::Drum) return;
-    const double bin = o.bin_size > 0.0 ? o.bin_size : 2.0 * spec.particle.radius;
+    const double bin = physics::angle_bin_size(o.bin_size, spec.particle.radius);
     section_ = physics::CrossSection::for_drum(spec.drum.radius, spec.drum.width, bin);
     maps_.emplace(*section_);
 }
@@ -37,8 +37,7 @@ double Observer::angle_of_repose(const Simulation& sim) const
     if (!section_) return k_nan;
     std::vector<std::int64_t> volume = physics::bin_solid_volume(sim.particles(), *section_);
     parallel::allreduce(volume, parallel::Op::Sum, sim.comm());
-    const physics::SurfaceFit fit = physics::fit_free_surface(physics::solid_fraction(volume, *section_), *section_);
-    return fit.valid ? fit.angle_deg : k_nan;
+    return physics::angle_of_repose_deg(volume, *section_);
 }
 
 ParticleFlow Observer::particle_flow(const Simulation& sim) const

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace wetdem::physics {
 
@@ -98,6 +99,12 @@ SurfaceFit fit_surface_points(const SurfacePoints& surface)
     fit.points = static_cast<int>(n);
     fit.valid = true;
     return fit;
+}
+
+double angle_of_repose_deg(const std::vector<std::int64_t>& volume, const CrossSection& section)
+{
+    const SurfaceFit fit = fit_free_surface(solid_fraction(volume, section), section);
+    return fit.valid ? fit.angle_deg : std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace wetdem::physics

@@ -64,4 +64,16 @@ struct SurfacePoints {
     return fit_surface_points(free_surface_points(phi, section));
 }
 
+/// The bin edge h of the map: `bin_size` (observables.bin_size) when positive, else one particle
+/// diameter. Shared by the run's observer and tools/wetdem_angle.
+[[nodiscard]] inline double angle_bin_size(double bin_size, double particle_radius) noexcept
+{
+    return bin_size > 0.0 ? bin_size : 2.0 * particle_radius;
+}
+
+/// Steps 1-3 from the global fixed-point bin volumes (bin_solid_volume summed over ranks): the
+/// angle of repose in degrees, NaN when no surface is found. This is the number of the
+/// angle_of_repose_deg column of series.csv (drivers/observer.cpp) and of tools/wetdem_angle.
+[[nodiscard]] double angle_of_repose_deg(const std::vector<std::int64_t>& volume, const CrossSection& section);
+
 }  // namespace wetdem::physics

@@ -193,3 +193,20 @@ set_tests_properties(plot_small_run PROPERTIES
 # ==============================================================================================
 # END issue #5
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #12 point 7: the cross-code angle of repose (tools/wetdem_angle, validation/peers/)
+# ==============================================================================================
+# wetdem_angle on a snapshot of tests/cli/drum_tiny.toml, through frames.py's HDF5 and LAMMPS-dump
+# paths, equals series.csv's angle_of_repose_deg at the snapshot's time (about 20 s).
+#   ctest --test-dir build -R peer_angle --output-on-failure
+add_test(NAME peer_angle
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/peer_angle.sh --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --wetdem $<TARGET_FILE:wetdem> --angle $<TARGET_FILE:wetdem_angle>
+                 --out ${CMAKE_BINARY_DIR}/peer_angle)
+set_tests_properties(peer_angle PROPERTIES
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1"
+                     TIMEOUT 300 PROCESSORS 1 PASS_REGULAR_EXPRESSION "peer_angle.sh: OK")
+# ==============================================================================================
+# END issue #12 point 7
+# ==============================================================================================
