@@ -193,3 +193,18 @@ set_tests_properties(plot_small_run PROPERTIES
 # ==============================================================================================
 # END issue #5
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #12: validation/report (validation/tests/test_report.py, a few minutes)
+# ==============================================================================================
+# Standard errors from the autocorrelation time (AR(1), white noise), the report of a synthetic
+# campaign (tests/cli/fake_run.py --validation-set) byte-identical twice with a verdict on every
+# claim, subsets and an empty campaign pending, and --check (also on the committed validation/).
+#   ctest --test-dir build -R validation_report --output-on-failure
+add_test(NAME validation_report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../validation/tests/test_report.py
+                 --out ${CMAKE_BINARY_DIR}/validation_report)
+set_tests_properties(validation_report PROPERTIES TIMEOUT 1500 PASS_REGULAR_EXPRESSION "test_report.py: OK")
+# ==============================================================================================
+# END issue #12
+# ==============================================================================================

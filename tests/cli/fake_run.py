@@ -4,12 +4,14 @@
     /usr/bin/python3 tests/cli/fake_run.py OUT_DIR [--rpm 25] [--wet] [--beta 0.6] [--cd 0.5]
                                            [--sigma 0.01859] [--end-time 1.0] [--no-maps] [--seed N]
     /usr/bin/python3 tests/cli/fake_run.py --paper-set DIR     # dry RPM sweep + beta x C_D + Bo sweep
+    /usr/bin/python3 tests/cli/fake_run.py --validation-set DIR [--end-time 4.125]
+                                           # the same in validation/runs's layout, + rolling and peer runs
 
 The numbers are made up but shaped like the paper's (angle rising with RPM and Bo, a flowing layer
 along a tilted, S-shaped surface at high RPM, bridge volumes peaked at V_max for small beta), so the
 figures drawn from them can be looked at. Files written (see README "Figures and sweeps"):
 summary.json, series.csv, bridge_volume_histogram.csv (wet), maps.h5 (unless --no-maps),
-snapshot_000000.h5 and snapshot_000001.h5, final.csv.
+snapshot_000000.h5 and snapshot_000001.h5, final.csv, case.toml (drum section only).
 """
 import argparse
 import json
@@ -176,6 +178,9 @@ def make_run(out, rpm=25.0, wet=False, beta=0.6, cd=0.5, sigma=0.01859, end_time
         for i in range(n):
             f.write("%d,%r,%r,%r,%r,%r,%r,0,0,0,%r,%r\n" % (i, *pos[i], *vel[i], r, 0.6 * liquid[i]))
 
+    with open(os.path.join(out, "case.toml"), "w") as f:
+        f.write("[drum]\nrpm = %r\nsettle_time = %r\n" % (float(rpm), float(settle)))
+
     # --- summary.json ---------------------------------------------------------------------------
     summary = {
         "scenario": "drum", "contact_model": "hertz_mindlin", "ranks": 2, "particles": n_part,
@@ -191,45 +196,89 @@ def make_run(out, rpm=25.0, wet=False, beta=0.6, cd=0.5, sigma=0.01859, end_time
         "drum_radius": drum_radius, "drum_width": drum_width, "particle_radius": r,
         "angle_of_repose_deg": ang_mean, "angle_of_repose_std_deg": ang_std,
         "angle_window_start": window_start, "angle_samples": int(np.sum(np.isfinite(ang_win))),
+        "wetdem_version": "0.0.0-fake", "git_commit": "%040x" % seed, "git_tree_modified": False,
     }
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
 
 
-def paper_set(root, end_time=1.0):
+SWEEP_DIRS = {"rpm": "sweep_rpm", "beta_cd": "sweep_beta_cd", "bond": "sweep_bond"}
+VALIDATION_DIRS = {"rpm": "dry_rpm", "beta_cd": "wet_beta_cd", "bond": "wet_bond"}
+SIGMAS = [0.0046475, 0.009295, 0.01859, 0.03718]
+
+
+def paper_set(root, end_time=1.0, dirs=SWEEP_DIRS, sigmas=SIGMAS):
     """The paper's three sweeps in synthetic form: root/sweep_rpm, root/sweep_beta_cd, root/sweep_bond."""
     for rpm in [5, 15, 25, 35, 45]:
-        make_run(os.path.join(root, "sweep_rpm", "drum.rpm=%g" % rpm), rpm=rpm, end_time=end_time, seed=rpm)
+        make_run(os.path.join(root, dirs["rpm"], "drum.rpm=%g" % rpm), rpm=rpm, end_time=end_time, seed=rpm)
     for beta in [0.03, 0.058, 0.1, 0.3, 0.6]:
         for cd in [0.0, 0.5, 1.0]:
-            make_run(os.path.join(root, "sweep_beta_cd",
+            make_run(os.path.join(root, dirs["beta_cd"],
                                   "liquid.beta=%g_liquid.distribution_coefficient=%g" % (beta, cd)),
                      wet=True, beta=beta, cd=cd, end_time=end_time, seed=int(beta * 1000 + cd * 10))
-    for sigma in [0.0046475, 0.009295, 0.01859, 0.03718]:
-        make_run(os.path.join(root, "sweep_bond", "liquid.surface_tension=%g" % sigma),
+    for sigma in sigmas:
+        make_run(os.path.join(root, dirs["bond"], "liquid.surface_tension=%g" % sigma),
                  wet=True, sigma=sigma, end_time=end_time, seed=int(sigma * 1e4))
+
+
+def make_peer(out, code, rpm, end_time, seed, settle=0.125):
+    """A LAMMPS/LIGGGHTS run as validation/runs/peers holds it: summary.json and series.csv
+    (time, angle_of_repose_deg every 0.01 s; an AR(1) series with coefficient 0.8 around the fake angle)."""
+    os.makedirs(out, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    times = np.round(np.arange(0.0, end_time + 1e-9, 0.01), 10)
+    a = np.empty(len(times))
+    a[0] = 0.0
+    for i in range(1, len(times)):
+        a[i] = 0.8 * a[i - 1] + 0.6 * rng.standard_normal()
+    angle = 24.0 + 0.22 * rpm + a
+    with open(os.path.join(out, "series.csv"), "w") as f:
+        f.write("time,angle_of_repose_deg\n")
+        for t, v in zip(times, angle):
+            f.write("%r,%s\n" % (float(t), "nan" if t < settle + 0.05 else repr(float(v))))
+    omega = 2.0 * math.pi * rpm / 60.0
+    summary = {"code": code, "code_version": "fake-1", "rpm": rpm, "froude": math.sqrt(omega ** 2 * 0.0605 / G),
+               "simulated_time": end_time, "end_time": end_time, "settle_time": settle,
+               "rolling_model": "epsd2" if code == "lammps" else "cdt"}
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+
+
+def validation_set(root, end_time=4.125):
+    """validation/runs in synthetic form: dry_rpm, wet_beta_cd, wet_bond (without the Bo = 0.684 copy),
+    dry_rolling and peers (see validation/reportlib/runs.py LAYOUT)."""
+    paper_set(root, end_time, VALIDATION_DIRS, [s for s in SIGMAS if s != 0.01859])
+    make_run(os.path.join(root, "dry_rolling", "particle.rolling_model=constant_torque"), rpm=25,
+             end_time=end_time, seed=77)
+    for code, rpm in [("lammps", 5), ("lammps", 25), ("lammps", 45), ("liggghts", 25)]:
+        make_peer(os.path.join(root, "peers", "%s_rpm=%d" % (code, rpm)), code, rpm, end_time,
+                  seed=100 + rpm + (50 if code == "liggghts" else 0))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("out", nargs="?", help="run directory to write")
     ap.add_argument("--paper-set", metavar="DIR", help="write the three synthetic sweeps under DIR")
+    ap.add_argument("--validation-set", metavar="DIR", help="write validation/runs's layout under DIR")
     ap.add_argument("--rpm", type=float, default=25.0)
     ap.add_argument("--wet", action="store_true")
     ap.add_argument("--beta", type=float, default=0.6)
     ap.add_argument("--cd", type=float, default=0.5)
     ap.add_argument("--sigma", type=float, default=0.01859)
-    ap.add_argument("--end-time", type=float, default=1.0)
+    ap.add_argument("--end-time", type=float, default=None, help="default 1.0 (4.125 with --validation-set)")
     ap.add_argument("--no-maps", action="store_true")
     ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
+    end = a.end_time if a.end_time is not None else 1.0
     if a.paper_set:
-        paper_set(a.paper_set, a.end_time)
+        paper_set(a.paper_set, end)
+    if a.validation_set:
+        validation_set(a.validation_set, a.end_time if a.end_time is not None else 4.125)
     if a.out:
-        make_run(a.out, rpm=a.rpm, wet=a.wet, beta=a.beta, cd=a.cd, sigma=a.sigma, end_time=a.end_time,
+        make_run(a.out, rpm=a.rpm, wet=a.wet, beta=a.beta, cd=a.cd, sigma=a.sigma, end_time=end,
                  maps=not a.no_maps, seed=a.seed)
-    if not a.out and not a.paper_set:
-        ap.error("give OUT_DIR or --paper-set DIR")
+    if not a.out and not a.paper_set and not a.validation_set:
+        ap.error("give OUT_DIR, --paper-set DIR or --validation-set DIR")
 
 
 if __name__ == "__main__":
