@@ -23,6 +23,7 @@ std::string write_on_root(const std::string& path, const MapsFile& maps)
     h5::Handle g = h5::create_group(file.get(), "maps", status);
     h5::write_attribute(g.get(), "creator", std::string("wetdem"), status);
     h5::write_attribute(g.get(), "kind", std::string("maps"), status);
+    h5::write_provenance_attributes(g.get(), status);
     h5::write_attribute(g.get(), "window_start", maps.window_start, status);
     h5::write_attribute(g.get(), "window_end", maps.window_end, status);
     h5::write_attribute(g.get(), "samples", maps.samples, status);

@@ -3,7 +3,8 @@
 // by rank 0. Layout (SI units; every dataset has a "units" attribute):
 //   /maps                   attributes: creator = "wetdem", kind = "maps", window_start,
 //                           window_end (s), samples, bin (m), drum_radius (m),
-//                           angle_of_repose_deg (of the averaged solid-fraction map)
+//                           angle_of_repose_deg (of the averaged solid-fraction map),
+//                           wetdem_version, git_commit (provenance, core/build_info.hpp)
 //   /maps/<field>  (nz, nx) float64, one per field (physics/cross_section_maps.hpp), NaN where a
 //                           bin held no particle
 //   /maps/x (nx), /maps/z (nz)          bin centres, m

@@ -49,8 +49,11 @@ for d in ("run", "resumed"):
     check(isinstance(s.get("wetdem_version"), str) and s["wetdem_version"].count(".") == 2, "%s: wetdem_version" % d)
     # the same binary made both parts: it is named once
     check(s.get("run_commits") == label, "%s/summary.json run_commits %r != %r" % (d, s.get("run_commits"), label))
-for path in ("run/snapshot_000000.h5", "run/checkpoint_0000000100.h5", "resumed/checkpoint_0000000200.h5"):
+for path in ("run/snapshot_000000.h5", "run/checkpoint_0000000100.h5", "resumed/checkpoint_0000000200.h5",
+             "resumed/maps.h5"):
     with h5py.File("%s/%s" % (out, path), "r") as f:
+        if path.endswith("maps.h5"):
+            f = f["maps"]
         got = f.attrs.get("git_commit")
         got = got.decode() if isinstance(got, bytes) else got
         check(got == label, "%s: git_commit attribute %r != %r" % (path, got, label))
