@@ -14,6 +14,8 @@ physics::Material to_material(const io::MaterialSpec& m)
     out.restitution = m.restitution;
     out.friction = m.friction;
     out.rolling_friction = m.rolling_friction;
+    out.rolling_model = m.rolling_model == io::RollingModel::ConstantTorque ? physics::RollingModel::constant_torque
+                                                                            : physics::RollingModel::epsd2;
     out.stiffness = m.stiffness;
     out.collision_time = m.collision_time;
     out.tangential_stiffness_ratio = m.tangential_stiffness_ratio;

@@ -1,5 +1,6 @@
 #include "drivers/run_summary.hpp"
 
+#include "io/case_file.hpp"
 #include "parallel/comm.hpp"
 #include "physics/dimensionless.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -23,6 +24,8 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     return {
         {"scenario", drum ? "drum" : "box"},
         {"contact_model", spec.contact_model == io::ContactModel::HertzMindlin ? "hertz_mindlin" : "linear"},
+        {"rolling_model", io::rolling_model_name(spec.particle.material.rolling_model)},
+        {"wall_rolling_model", io::rolling_model_name(spec.wall.rolling_model)},
         {"ranks", parallel::size(comm)},
         {"particles", static_cast<std::int64_t>(f.total_particles)},
         {"steps", sim.step()},

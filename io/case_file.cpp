@@ -274,9 +274,10 @@ KeyEntry bool3_key(const std::string& key, Ref ref)
 }
 
 template <class E, class Ref>
-KeyEntry choice_key(const std::string& key, std::vector<std::pair<std::string, E>> names, Ref ref)
+KeyEntry choice_key(const std::string& key, std::vector<std::pair<std::string, E>> names, Ref ref,
+                    Stage stage = Stage::Main)
 {
-    return {key, Kind::String, Stage::Main, [key, names, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) {
+    return {key, Kind::String, stage, [key, names, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) {
                 ref(s) = r.choice(v, key, names);
             }};
 }
@@ -286,6 +287,8 @@ const std::vector<std::pair<std::string, ContactModel>> k_contact_names{
     {"hertz_mindlin", ContactModel::HertzMindlin}, {"linear", ContactModel::LinearSpringDashpot}};
 const std::vector<std::pair<std::string, ParticleSource>> k_source_names{{"lattice", ParticleSource::Lattice},
                                                                          {"csv", ParticleSource::Csv}};
+const std::vector<std::pair<std::string, RollingModel>> k_rolling_model_names{
+    {"epsd2", RollingModel::Epsd2}, {"constant_torque", RollingModel::ConstantTorque}};
 
 struct MaterialKey {
     const char* name;
@@ -293,7 +296,7 @@ struct MaterialKey {
     Bound bound;
 };
 
-/// The keys of a material, accepted under both [particle] and [wall].
+/// The numeric keys of a material, accepted under both [particle] and [wall] (and `rolling_model`).
 const MaterialKey k_material_keys[] = {
     {"youngs_modulus", &MaterialSpec::youngs_modulus, k_positive},
     {"poisson_ratio", &MaterialSpec::poisson_ratio, k_poisson},
@@ -383,6 +386,10 @@ std::vector<KeyEntry> build_key_table()
         t.push_back(number_key(std::string("wall.") + m.name, m.bound,
                                [field](S& s) -> double& { return s.wall.*field; }, Stage::Wall));
     }
+    t.push_back(choice_key("particle.rolling_model", k_rolling_model_names,
+                           [](S& s) -> RollingModel& { return s.particle.material.rolling_model; }));
+    t.push_back(choice_key("wall.rolling_model", k_rolling_model_names,
+                           [](S& s) -> RollingModel& { return s.wall.rolling_model; }, Stage::Wall));
     return t;
 }
 
@@ -770,6 +777,13 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
     if (!spec.case_text.empty() && spec.case_text.back() != '\n') spec.case_text += '\n';
     for (const std::string& o : overrides) spec.case_text += "# --set " + one_line(o) + "\n";
     return spec;
+}
+
+std::string rolling_model_name(RollingModel model)
+{
+    for (const auto& [name, value] : k_rolling_model_names)
+        if (value == model) return name;
+    return "unknown";
 }
 
 std::vector<std::string> case_keys()

@@ -31,6 +31,9 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
 /// Every accepted dotted key, in the order of the key table.
 std::vector<std::string> case_keys();
 
+/// The case-file name of a rolling model ("epsd2", "constant_torque").
+std::string rolling_model_name(RollingModel model);
+
 /// Rayleigh time of a particle, s: T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), G = E / (2 (1 + nu)).
 double rayleigh_time(const ParticleSpec& particle);
 

@@ -13,6 +13,8 @@ namespace wetdem::io {
 enum class Scenario { Drum, Box };
 enum class ContactModel { HertzMindlin, LinearSpringDashpot };
 enum class ParticleSource { Lattice, Csv };
+/// Rolling-resistance law: the elastic-plastic rolling spring, or LIGGGHTS' constant torque (cdt).
+enum class RollingModel { Epsd2, ConstantTorque };
 
 /// Elastic and frictional properties of one body kind ([particle] or [wall]).
 struct MaterialSpec {
@@ -21,6 +23,7 @@ struct MaterialSpec {
     double restitution = 0.9;       ///< e, 0 < e <= 1      (`restitution`)
     double friction = 0.3;          ///< mu_s, >= 0         (`friction`)
     double rolling_friction = 0.01; ///< mu_r, >= 0         (`rolling_friction`)
+    RollingModel rolling_model = RollingModel::Epsd2;  ///< "epsd2" | "constant_torque" (`rolling_model`)
     // linear spring-dashpot only: give either stiffness or collision_time (> 0)
     double stiffness = 0.0;         ///< k_n, N/m           (`stiffness`)
     double collision_time = 0.0;    ///< t_c, s             (`collision_time`)

@@ -13,6 +13,7 @@
 #include "core/column_store.hpp"
 #include "core/lanes.hpp"
 #include "physics/contact_law.hpp"
+#include "physics/rolling_resistance.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -52,19 +53,18 @@ public:
     }
 };
 
-/// True for laws with a static evaluate_lane(LanePairState, Params, dt, xi_t, xi_r).
+/// True for laws with a static template <RollingModel> evaluate_lane(LanePairState, Params, dt,
+/// xi_t, xi_r).
 template <class Law, class = void>
 struct has_lane_evaluation : std::false_type {};
 template <class Law>
-struct has_lane_evaluation<Law, std::void_t<decltype(&Law::evaluate_lane)>> : std::true_type {};
+struct has_lane_evaluation<Law, std::void_t<decltype(&Law::template evaluate_lane<RollingModel::epsd2>)>>
+    : std::true_type {};
 
-/// The law over every item of a column store whose Columns name tangential_spring,
-/// rolling_spring, force_on_i and torque_on_i (and torque_on_j when Columns::two_bodies):
-/// state(col, k) gives item k's LanePairState. One loop, vectorised.
-template <class Law, class Columns, class Store, class StateOf>
-void evaluate_lane_law(Store& b, const typename Law::Params& params, double dt, StateOf state) noexcept
+/// The loop of evaluate_lane_law for one rolling law.
+template <class Law, class Columns, RollingModel Rolling, class Store, class StateOf>
+void evaluate_lane_loop(Store& b, const typename Law::Params& params, double dt, StateOf state) noexcept
 {
-    static_assert(has_lane_evaluation<Law>::value, "the vectorised loops need Law::evaluate_lane");
     using C = Columns;
     const std::size_t n = b.size();
     const ColumnView col = b.view();
@@ -73,13 +73,26 @@ void evaluate_lane_law(Store& b, const typename Law::Params& params, double dt, 
     for (std::size_t k = 0; k < n; ++k) {
         const LanePairState s = state(col, k);
         Lane3<double> xi_t = col.get(C::tangential_spring, k), xi_r = col.get(C::rolling_spring, k);
-        const LaneContactForce f = Law::evaluate_lane(s, params, dt, xi_t, xi_r);
+        const LaneContactForce f = Law::template evaluate_lane<Rolling>(s, params, dt, xi_t, xi_r);
         col.put(C::tangential_spring, k, xi_t);
         col.put(C::rolling_spring, k, xi_r);
         col.put(C::force_on_i, k, f.force_on_i);
         col.put(C::torque_on_i, k, f.torque_on_i);
         if constexpr (C::two_bodies) col.put(C::torque_on_j, k, f.torque_on_j);
     }
+}
+
+/// The law over every item of a column store whose Columns name tangential_spring,
+/// rolling_spring, force_on_i and torque_on_i (and torque_on_j when Columns::two_bodies):
+/// state(col, k) gives item k's LanePairState. One loop, vectorised; the rolling law of the
+/// parameters is chosen once, outside it.
+template <class Law, class Columns, class Store, class StateOf>
+void evaluate_lane_law(Store& b, const typename Law::Params& params, double dt, StateOf state) noexcept
+{
+    static_assert(has_lane_evaluation<Law>::value, "the vectorised loops need Law::evaluate_lane");
+    with_rolling_model(params.rolling_model, [&](auto rolling) {
+        evaluate_lane_loop<Law, Columns, decltype(rolling)::value>(b, params, dt, state);
+    });
 }
 
 /// The evaluate pass over every contact of the batch (see the header).

@@ -1,13 +1,14 @@
 #pragma once
 // Hertz-Mindlin contact with calibrated viscous damping, a Coulomb-limited Mindlin spring and
-// EPSD2 rolling resistance.
+// rolling resistance (EPSD2 spring or constant torque).
 //
 //   normal:     F_n = max(4/3 E* sqrt(R*) delta^{3/2} - c sqrt(m* S_n) v_n, 0),  S_n = 2 E* sqrt(R* delta)
 //   tangential: xi <- rotate_into_plane(xi, n) + v_t dt,   S_t = 8 G* sqrt(R* delta)
 //               F_t = -S_t xi - c sqrt(m* S_t) v_t,  |F_t| <= mu F_n
 //               (on sliding: F_t <- mu F_n F_t/|F_t| and xi <- -F_t / S_t, the spring alone
 //               carrying the capped force; the damping part is not stored)
-//   rolling:    M_r from RollingResistance with k_n = S_n (physics/rolling_resistance.hpp)
+//   rolling:    M_r from RollingResistance with k_n = S_n, the law of Params::rolling_model
+//               (physics/rolling_resistance.hpp)
 //   force on i: F_n n + F_t;  torque on i: (-b_i n) x F_t + M_r;  torque on j: (b_j n) x (-F_t) - M_r
 //
 // Symbols and units: delta overlap (m), n unit normal from j to i, v_n = v_contact . n (m/s, < 0
@@ -44,11 +45,14 @@ struct HertzMindlin {
         double damping_factor = 0.0;    ///< c, - (normal and tangential)
         double friction = 0.0;          ///< mu, -
         double rolling_friction = 0.0;  ///< mu_r, -
+        RollingModel rolling_model = RollingModel::epsd2;  ///< rolling law
     };
 
     /// One contact as plain numbers: the body of the vectorised contact loop
     /// (physics/contact_batch.hpp) and, through evaluate(), of every single contact.
-    /// xi_t, xi_r: the tangential and rolling springs, updated.
+    /// xi_t, xi_r: the tangential and rolling springs, updated. Rolling: the rolling law, which
+    /// must be p.rolling_model (a template parameter so that the loop is compiled once per law).
+    template <RollingModel Rolling>
     [[nodiscard]] [[gnu::always_inline]] static inline LaneContactForce
     evaluate_lane(const LanePairState& s, const Params& p, double dt, Lane3<double>& xi_t, Lane3<double>& xi_r) noexcept
     {
@@ -64,7 +68,7 @@ struct HertzMindlin {
         const Lane3<double> f_t = limited_spring(n, v_t, s_t, p.damping_factor * std::sqrt(s.m_eff * s_t),
                                                  p.friction * f_n, dt, xi_t);
         const Lane3<double> m_roll =
-            RollingResistance::torque(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction, dt, xi_r);
+            RollingResistance::torque<Rolling>(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction, dt, xi_r);
         const Lane3<double> n_x_ft = cross(n, f_t);  // (-b_i n) x F_t = -b_i (n x F_t), (b_j n) x (-F_t) = -b_j (n x F_t)
         LaneContactForce out;
         out.force_on_i = f_n * n + f_t;
@@ -77,7 +81,9 @@ struct HertzMindlin {
     [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
     {
         Lane3<double> xi_t = to_lane(h.tangential_spring), xi_r = to_lane(h.rolling_spring);
-        const ContactForce out = to_contact_force(evaluate_lane(lane_state(s), p, s.dt, xi_t, xi_r));
+        const ContactForce out = to_contact_force(with_rolling_model(p.rolling_model, [&](auto rolling) {
+            return evaluate_lane<decltype(rolling)::value>(lane_state(s), p, s.dt, xi_t, xi_r);
+        }));
         h.tangential_spring = to_vec3(xi_t);
         h.rolling_spring = to_vec3(xi_r);
         return out;
@@ -88,9 +94,11 @@ static_assert(is_contact_law<HertzMindlin>::value, "HertzMindlin must satisfy th
 
 /// Parameters for a pair of materials: E*, G* from both; restitution e the mean of the two (the
 /// damping factor calibrated for it); friction and rolling friction the mean of the two for
-/// particle pairs and the wall's (b's) values for particle-wall pairs, b being the wall.
-/// Reads youngs_modulus, poisson_ratio, restitution, friction, rolling_friction.
-/// Throws std::invalid_argument for E <= 0, nu outside (-1, 0.5], e outside (0, 1], mu or mu_r < 0.
+/// particle pairs and the wall's (b's) values for particle-wall pairs, b being the wall; the
+/// rolling law from pair_rolling_model.
+/// Reads youngs_modulus, poisson_ratio, restitution, friction, rolling_friction, rolling_model.
+/// Throws std::invalid_argument for E <= 0, nu outside (-1, 0.5], e outside (0, 1], mu or mu_r < 0,
+/// or two particle materials with different rolling laws.
 [[nodiscard]] inline HertzMindlin::Params make_params(const Material& a, const Material& b,
                                                       PairKind kind = PairKind::particle_particle)
 {
@@ -107,6 +115,7 @@ static_assert(is_contact_law<HertzMindlin>::value, "HertzMindlin must satisfy th
     p.damping_factor = hertz_damping_factor(0.5 * (a.restitution + b.restitution));
     p.friction = wall ? b.friction : 0.5 * (a.friction + b.friction);
     p.rolling_friction = wall ? b.rolling_friction : 0.5 * (a.rolling_friction + b.rolling_friction);
+    p.rolling_model = pair_rolling_model(a, b, kind);
     return p;
 }
 

@@ -1,13 +1,14 @@
 #pragma once
 // Linear spring-dashpot contact with calibrated damping, a Coulomb-limited tangential spring and
-// EPSD2 rolling resistance.
+// rolling resistance (EPSD2 spring or constant torque).
 //
 //   normal:     F_n = max(k_n delta - gamma_n v_n, 0),       gamma_n = 2 zeta sqrt(m* k_n)
 //   tangential: xi <- rotate_into_plane(xi, n) + v_t dt,
 //               F_t = -k_t xi - gamma_t v_t,  gamma_t = 2 zeta_t sqrt(m* k_t),  |F_t| <= mu F_n
 //               (on sliding: F_t <- mu F_n F_t/|F_t| and xi <- -F_t / k_t, the spring alone
 //               carrying the capped force; the damping part is not stored)
-//   rolling:    M_r from RollingResistance with the normal stiffness k_n (physics/rolling_resistance.hpp)
+//   rolling:    M_r from RollingResistance with the normal stiffness k_n, the law of
+//               Params::rolling_model (physics/rolling_resistance.hpp)
 //   force on i: F_n n + F_t;  torque on i: (-b_i n) x F_t + M_r;  torque on j: (b_j n) x (-F_t) - M_r
 //
 // Symbols and units: delta overlap (m), n unit normal from j to i, v_n = v_contact . n (m/s, < 0
@@ -45,6 +46,7 @@ struct LinearSpringDashpot {
         double tangential_damping_ratio = 0.0;  ///< zeta_t, -
         double friction = 0.0;                  ///< mu, -
         double rolling_friction = 0.0;          ///< mu_r, -
+        RollingModel rolling_model = RollingModel::epsd2;  ///< rolling law
     };
 
     [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
@@ -58,8 +60,8 @@ struct LinearSpringDashpot {
         const double gamma_t = 2.0 * p.tangential_damping_ratio * std::sqrt(s.m_eff * p.tangential_stiffness);
         const Vec3 f_t = limited_spring(n, v_t, p.tangential_stiffness, gamma_t, p.friction * f_n, s.dt,
                                         h.tangential_spring);
-        const Vec3 m_roll = RollingResistance::torque(n, s.omega_rel, s.r_eff, p.normal_stiffness, f_n,
-                                                      p.rolling_friction, s.dt, h.rolling_spring);
+        const Vec3 m_roll = RollingResistance::torque(p.rolling_model, n, s.omega_rel, s.r_eff, p.normal_stiffness,
+                                                      f_n, p.rolling_friction, s.dt, h.rolling_spring);
         ContactForce out;
         out.force_on_i = f_n * n + f_t;
         out.torque_on_i = (-s.branch_i * n).cross(f_t) + m_roll;
@@ -86,7 +88,8 @@ static_assert(is_contact_law<LinearSpringDashpot>::value, "LinearSpringDashpot m
 ///    at e = 0.5.
 ///  - k_t = ratio k_n with the pair's tangential_stiffness_ratio (mean or the one set; must be > 0).
 ///  - zeta = zeta_t = linear_damping_ratio(e), e the mean of a's and b's restitution.
-///  - friction and rolling friction: the mean for particle pairs, the wall's (b's) for particle-wall pairs.
+///  - friction and rolling friction: the mean for particle pairs, the wall's (b's) for particle-wall
+///    pairs; the rolling law from pair_rolling_model (throws for two particle laws that differ).
 /// Throws std::invalid_argument when a value is missing or out of range.
 [[nodiscard]] inline LinearSpringDashpot::Params make_params(const Material& a, const Material& b,
                                                              double reference_effective_mass,
@@ -124,6 +127,7 @@ static_assert(is_contact_law<LinearSpringDashpot>::value, "LinearSpringDashpot m
     p.tangential_damping_ratio = zeta;
     p.friction = wall ? b.friction : 0.5 * (a.friction + b.friction);
     p.rolling_friction = wall ? b.rolling_friction : 0.5 * (a.rolling_friction + b.rolling_friction);
+    p.rolling_model = pair_rolling_model(a, b, kind);
     return p;
 }
 

@@ -10,8 +10,15 @@
 // Rayleigh time as in Li, Xu & Thornton, Powder Technol. 160 (2005) 219,
 // doi:10.1016/j.powtec.2005.09.002. Units: SI.
 #include <cmath>
+#include <stdexcept>
 
 namespace wetdem::physics {
+
+/// Which rolling-resistance law a contact uses (physics/rolling_resistance.hpp).
+enum class RollingModel : unsigned char {
+    epsd2,            ///< elastic-plastic rolling spring with the limit mu_r R* F_n (default)
+    constant_torque,  ///< torque mu_r R* F_n against the relative rolling (LIGGGHTS cdt)
+};
 
 /// One material. Which members a law reads is stated by that law's make_params.
 struct Material {
@@ -20,6 +27,7 @@ struct Material {
     double restitution = 1.0;          ///< requested normal coefficient of restitution e, 0 < e <= 1
     double friction = 0.0;             ///< sliding friction coefficient mu, -
     double rolling_friction = 0.0;     ///< rolling friction coefficient mu_r, -
+    RollingModel rolling_model = RollingModel::epsd2;  ///< rolling-resistance law
     double stiffness = 0.0;            ///< linear normal stiffness k_n, N/m (linear law; 0 = unset)
     double collision_time = 0.0;       ///< linear law collision time t_c, s (0 = unset)
     double tangential_stiffness_ratio = 0.0;  ///< k_t / k_n, - (linear law)
@@ -50,6 +58,16 @@ enum class PairKind { particle_particle, particle_wall };
     const double pi = 3.14159265358979323846;
     const double shear_modulus = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
     return pi * r * std::sqrt(rho / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
+}
+
+/// Rolling law of a pair: the wall's (b's) for particle-wall pairs; particle pairs need one law.
+/// Throws std::invalid_argument for two particle materials with different rolling laws.
+[[nodiscard]] inline RollingModel pair_rolling_model(const Material& a, const Material& b, PairKind kind)
+{
+    if (kind == PairKind::particle_wall) return b.rolling_model;
+    if (a.rolling_model != b.rolling_model)
+        throw std::invalid_argument("the two particle materials of a pair have different rolling models");
+    return a.rolling_model;
 }
 
 /// Pair value of a coefficient where 0 means "unset": the mean when both are set, else the one set.

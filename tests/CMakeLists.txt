@@ -91,6 +91,8 @@ _cli_error_test(wrong_type "drum.rpm"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/wrong_type --set drum.rpm=fast)
 _cli_error_test(negative_radius "particle.radius"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/negative_radius --set particle.radius=-1)
+_cli_error_test(bad_rolling_model "wall.rolling_model"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/bad_rolling_model --set wall.rolling_model=cdt)
 _cli_error_test(dt_too_large "Rayleigh"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/dt_too_large --set time.dt=1e-4)
 _cli_error_test(particle_outside "particle 7 "

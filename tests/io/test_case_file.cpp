@@ -233,6 +233,47 @@ TEST_CASE("The wall inherits material keys it does not give, and keeps its own",
     CHECK(lin.particle.material.collision_time == 1e-4);
 }
 
+TEST_CASE("rolling_model defaults to epsd2, parses both laws, and the wall takes the particle's", "[io][rolling]")
+{
+    const test::TempDir dir;
+    const SimulationSpec none = load_text(dir, "");
+    CHECK(none.particle.material.rolling_model == RollingModel::Epsd2);
+    CHECK(none.wall.rolling_model == RollingModel::Epsd2);
+
+    const SimulationSpec torque = load_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n");
+    CHECK(torque.particle.material.rolling_model == RollingModel::ConstantTorque);
+    CHECK(torque.wall.rolling_model == RollingModel::ConstantTorque);  // inherited
+
+    const SimulationSpec own = load_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n[wall]\nrolling_model = \"epsd2\"\n");
+    CHECK(own.particle.material.rolling_model == RollingModel::ConstantTorque);
+    CHECK(own.wall.rolling_model == RollingModel::Epsd2);
+
+    const SimulationSpec wall_only = load_text(dir, "", {"wall.rolling_model=constant_torque"});  // bare word
+    CHECK(wall_only.particle.material.rolling_model == RollingModel::Epsd2);
+    CHECK(wall_only.wall.rolling_model == RollingModel::ConstantTorque);
+
+    CHECK(rolling_model_name(RollingModel::Epsd2) == "epsd2");
+    CHECK(rolling_model_name(RollingModel::ConstantTorque) == "constant_torque");
+}
+
+TEST_CASE("A bad rolling_model is refused in one line that names the key", "[io][rolling]")
+{
+    const std::pair<const char*, const char*> refusals[] = {
+        {"[particle]\nrolling_model = \"cdt\"\n",
+         "case.toml:2: 'particle.rolling_model' must be one of \"epsd2\", \"constant_torque\" (got \"cdt\")"},
+        {"[wall]\nrolling_model = 1\n", "case.toml:2: 'wall.rolling_model' must be one of \"epsd2\", \"constant_torque\" (got an integer)"},
+        {"[particle]\nroling_model = \"epsd2\"\n", "unknown key 'particle.roling_model' (did you mean 'particle.rolling_model'?)"},
+    };
+    for (const auto& [text, expected] : refusals) {
+        INFO("case text:\n" << text);
+        const std::string message = error_of(text);
+        CHECK_THAT(message, Contains(expected));
+        CHECK(message.find('\n') == std::string::npos);
+    }
+    CHECK_THAT(error_of("", {"particle.rolling_model=spring"}),
+               Contains("--set particle.rolling_model=spring: 'particle.rolling_model' must be one of"));
+}
+
 TEST_CASE("Every refusal is one line that names the key", "[io]")
 {
     struct Refusal {
@@ -403,7 +444,8 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 69);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
+    CHECK(keys.size() == 71);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
+                               // + particle.rolling_model, wall.rolling_model (#12)
     for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }

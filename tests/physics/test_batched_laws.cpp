@@ -37,16 +37,15 @@ Vec3 vec(std::size_t k, std::uint64_t s, double scale)
     return scale * Vec3(uniform(k, s, -1, 1), uniform(k, s + 1, -1, 1), uniform(k, s + 2, -1, 1));
 }
 
-}  // namespace
-
-TEST_CASE("The vectorised contact loop gives the bits of single Hertz-Mindlin contacts", "[physics][batch]")
+// Random pair contacts of `material` staged in `batch` and evaluated one by one; the batch then
+// evaluated at once. Returns the mismatching bits (results and springs) and counts the sliding ones.
+int pair_batch_mismatches(const Material& material, ContactBatch& batch, int& sliding)
 {
-    const HertzMindlin::Params params = make_params(glass(0.9, 0.3, 0.05), glass(0.9, 0.3, 0.05));
-    ContactBatch batch;
+    const HertzMindlin::Params params = make_params(material, material);
     batch.clear(k_contacts);
     std::vector<ContactHistory> single(k_contacts);
     std::vector<ContactForce> expected(k_contacts);
-    int sliding = 0;
+    sliding = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
         const double r_i = uniform(k, 0, 1e-3, 1.5e-3), r_j = uniform(k, 1, 1e-3, 1.5e-3);
         const double overlap = uniform(k, 2, 1e-7, 2e-5);
@@ -68,8 +67,6 @@ TEST_CASE("The vectorised contact loop gives the bits of single Hertz-Mindlin co
         const Vec3 f_t = expected[k].force_on_i - expected[k].normal_force * s.normal;
         sliding += f_t.norm() >= (1.0 - 1e-12) * params.friction * expected[k].normal_force;
     }
-    CHECK(sliding > 100);           // both branches of the Coulomb limit are exercised
-    CHECK(sliding < 900);
     evaluate_contacts<HertzMindlin>(batch, params, k_dt);
     int mismatches = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
@@ -79,13 +76,13 @@ TEST_CASE("The vectorised contact loop gives the bits of single Hertz-Mindlin co
         mismatches += !same_bits(single[k].tangential_spring, batch.get(ContactColumn::tangential_spring, k));
         mismatches += !same_bits(single[k].rolling_spring, batch.get(ContactColumn::rolling_spring, k));
     }
-    CHECK(mismatches == 0);
+    return mismatches;
 }
 
-TEST_CASE("The vectorised wall-contact loop gives the bits of single contacts", "[physics][batch]")
+// The same for random wall contacts (particle `particle`, wall `wall`) staged in a StateBatch.
+int wall_batch_mismatches(const Material& particle, const Material& wall, StateBatch& batch)
 {
-    const HertzMindlin::Params params = make_params(glass(0.9), glass(0.8, 0.4, 0.02), PairKind::particle_wall);
-    StateBatch batch;
+    const HertzMindlin::Params params = make_params(particle, wall, PairKind::particle_wall);
     batch.clear(k_contacts);
     std::vector<ContactHistory> single(k_contacts);
     std::vector<ContactForce> expected(k_contacts);
@@ -102,6 +99,7 @@ TEST_CASE("The vectorised wall-contact loop gives the bits of single contacts", 
         s.dt = k_dt;
         ContactHistory h;
         if (k % 4 != 0) h.tangential_spring = vec(k, 11, k % 3 == 0 ? 1e-4 : 1e-7);
+        if (k % 6 == 1) h.rolling_spring = vec(k, 14, 1e-3);
         batch.add(static_cast<std::uint32_t>(k), s, h.tangential_spring, h.rolling_spring);
         single[k] = h;
         expected[k] = HertzMindlin::evaluate(s, params, single[k]);
@@ -112,8 +110,58 @@ TEST_CASE("The vectorised wall-contact loop gives the bits of single contacts", 
         mismatches += !same_bits(expected[k].force_on_i, batch.get(StateColumn::force_on_i, k));
         mismatches += !same_bits(expected[k].torque_on_i, batch.get(StateColumn::torque_on_i, k));
         mismatches += !same_bits(single[k].tangential_spring, batch.get(StateColumn::tangential_spring, k));
+        mismatches += !same_bits(single[k].rolling_spring, batch.get(StateColumn::rolling_spring, k));
     }
-    CHECK(mismatches == 0);
+    return mismatches;
+}
+
+Material constant_torque(Material m)
+{
+    m.rolling_model = RollingModel::constant_torque;
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("The vectorised contact loop gives the bits of single Hertz-Mindlin contacts", "[physics][batch]")
+{
+    ContactBatch batch;
+    int sliding = 0;
+    CHECK(pair_batch_mismatches(glass(0.9, 0.3, 0.05), batch, sliding) == 0);
+    CHECK(sliding > 100);  // both branches of the Coulomb limit are exercised
+    CHECK(sliding < 900);
+}
+
+TEST_CASE("The vectorised wall-contact loop gives the bits of single contacts", "[physics][batch]")
+{
+    StateBatch batch;
+    CHECK(wall_batch_mismatches(glass(0.9), glass(0.8, 0.4, 0.02), batch) == 0);
+}
+
+TEST_CASE("With the constant-torque rolling law the vectorised pair and wall loops give the bits of single contacts",
+          "[physics][batch][rolling]")
+{
+    // the rolling springs staged non-zero must come out zero: the constant torque keeps none
+    auto all_zero = [](const auto& b, std::size_t column) {
+        for (std::size_t k = 0; k < b.size(); ++k)
+            if (!same_bits(Vec3::Zero(), b.get(column, k))) return false;
+        return true;
+    };
+    SECTION("particle pairs")
+    {
+        ContactBatch batch;
+        int sliding = 0;
+        CHECK(pair_batch_mismatches(constant_torque(glass(0.9, 0.3, 0.05)), batch, sliding) == 0);
+        CHECK(sliding > 100);
+        CHECK(sliding < 900);
+        CHECK(all_zero(batch, ContactColumn::rolling_spring));
+    }
+    SECTION("particle-wall contacts, the law the wall's")
+    {
+        StateBatch batch;
+        CHECK(wall_batch_mismatches(glass(0.9), constant_torque(glass(0.8, 0.4, 0.02)), batch) == 0);
+        CHECK(all_zero(batch, StateColumn::rolling_spring));
+    }
 }
 
 TEST_CASE("The vectorised bridge loop gives the bits of single capillary forces", "[physics][batch][liquid]")
