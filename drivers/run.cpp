@@ -64,6 +64,14 @@ std::string short_number(double x)
     return text;
 }
 
+/// 17 significant digits: reads back as the same double.
+std::string exact_number(double x)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", x);
+    return text;
+}
+
 std::uintmax_t file_size(const std::string& path)
 {
     std::error_code ec;
@@ -141,6 +149,8 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     if (cl.end_time) {
         if (!(*cl.end_time >= 0.0)) throw io::CaseError("--end-time must be >= 0");
         spec.time.end_time = *cl.end_time;
+        // kept with the --set lines of the checkpoints: a plain --restart heads for the same end
+        overrides.push_back("time.end_time=" + exact_number(*cl.end_time));
     }
     const auto n_steps = static_cast<std::int64_t>(std::llround(spec.time.end_time / spec.time.dt));
     if (checkpoint && n_steps < checkpoint->step)
@@ -322,7 +332,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         return 128 + stopped_by;
     }
 
-    io::write_final_csv(sim.particles(), comm, cl.out_dir + "/final.csv");
+    io::write_final_csv(sim.particles(), sim.liquid_per_particle().own, comm, cl.out_dir + "/final.csv");
     const double steps_run = static_cast<double>(sim.step() - start_step);
     RunFigures figures;
     figures.total_particles = total_particles;

@@ -5,6 +5,7 @@
 #include "io/errors.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <tuple>
@@ -87,6 +88,58 @@ void check_inside(const io::SimulationSpec& spec, const io::ParticleRecord& p)
     }
 }
 
+/// Refuses two beads that overlap by more than k_max_initial_overlap of the smaller radius,
+/// naming the deepest pair (the same on every rank: every rank checks the whole list).
+void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles)
+{
+    const std::size_t n = particles.size();
+    if (n < 2) return;
+    const Domain domain = make_domain(spec);
+    const CellGrid grid(domain.lo, domain.hi, 2.0 * max_radius(particles), domain.periodic);
+    std::vector<Vec3> x(n);
+    std::vector<int> cell(n);
+    std::vector<std::size_t> start(static_cast<std::size_t>(grid.num_cells()) + 1, 0), items(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = grid.wrap(particles[i].x);
+        cell[i] = grid.cell_of(x[i]);
+        ++start[static_cast<std::size_t>(cell[i]) + 1];
+    }
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) items[fill[static_cast<std::size_t>(cell[i])]++] = i;
+
+    double worst = 0.0, worst_overlap = 0.0;  // fraction of the smaller radius, and in m
+    std::size_t worst_a = 0, worst_b = 0;
+    std::array<int, 27> around{};
+    for (std::size_t i = 0; i < n; ++i) {
+        const int m = grid.neighbor_cells(cell[i], around);
+        for (int k = 0; k < m; ++k) {
+            const auto c = static_cast<std::size_t>(around[static_cast<std::size_t>(k)]);
+            for (std::size_t q = start[c]; q < start[c + 1]; ++q) {
+                const std::size_t j = items[q];
+                if (j <= i) continue;
+                const double overlap = particles[i].radius + particles[j].radius - grid.minimum_image(x[j] - x[i]).norm();
+                const double fraction = overlap / std::min(particles[i].radius, particles[j].radius);
+                if (fraction > worst) {
+                    worst = fraction;
+                    worst_overlap = overlap;
+                    worst_a = i;
+                    worst_b = j;
+                }
+            }
+        }
+    }
+    if (!(worst > k_max_initial_overlap)) return;
+    const GlobalId a = std::min(particles[worst_a].id, particles[worst_b].id);
+    const GlobalId b = std::max(particles[worst_a].id, particles[worst_b].id);
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "particles " << a << " and " << b << " overlap by " << worst_overlap << " m = " << 100.0 * worst
+        << " % of the smaller radius; initial overlaps above " << 100.0 * k_max_initial_overlap
+        << " % are refused (coincident or mis-scaled beads?)";
+    throw io::CaseError(msg.str());
+}
+
 }  // namespace
 
 Domain make_domain(const io::SimulationSpec& spec)
@@ -129,6 +182,7 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
         }
     }
     for (const auto& p : particles) check_inside(spec, p);
+    check_overlaps(spec, particles);
     return particles;
 }
 

@@ -21,10 +21,20 @@ struct Domain {
 /// Drum: shell, end plate y-, end plate y+. Box: plane walls of the non-periodic directions.
 [[nodiscard]] std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec);
 
+/// Largest overlap of two initial particles, as a fraction of the smaller radius, that
+/// make_initial_particles() accepts. Beds wetdem writes stay far below it: the spun-up drum of
+/// tests/data/drum_spun.csv (dry, 25 RPM, Hertz-Mindlin with the softened E = 63 MPa) has
+/// 0.53 % at most and 0.1 % typically. At 2 % of r the Hertz pair of the reference glass stores
+/// about 1.4e-6 J, which would throw the two beads apart at about 0.5 m/s, three times the speed
+/// of the drum's wall at 25 RPM: no state a run leaves gets there, while coincident beads (100 %)
+/// or a file in mm read as m are refused before they blow up.
+inline constexpr double k_max_initial_overlap = 0.02;
+
 /// The initial particles: a jittered simple-cubic lattice filled from the bottom (ids 1..N in
 /// order of height; jitter and velocities keyed by id), or the CSV file of the case.
-/// \throws io::CaseError when the lattice cannot hold the particles, or a particle lies outside
-///         the walls (naming its id).
+/// \throws io::CaseError when the lattice cannot hold the particles, a particle lies outside
+///         the walls (naming its id), or two particles overlap by more than
+///         k_max_initial_overlap of the smaller radius (naming both ids and the overlap).
 [[nodiscard]] std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec& spec);
 
 /// Largest particle radius of a list, m.

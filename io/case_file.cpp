@@ -609,7 +609,7 @@ void apply_override(TomlValue& root, const std::string& text)
 {
     const std::string origin = k_override_origin + text;
     const std::size_t eq = text.find('=');
-    const std::string key = trim(text.substr(0, eq));
+    const std::string key = override_key(text);
     const std::vector<std::string> parts = split_key(key);
     const bool bad_key = std::any_of(parts.begin(), parts.end(), [](const std::string& p) {
         return p.empty() || p.find_first_of(" \t\"'[]") != std::string::npos;
@@ -744,6 +744,9 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
 {
     const std::string text = read_text(path);
     TomlValue root = parse_toml(text, path);
+    // an empty file (or comments only) would run the default drum: most likely the wrong file
+    if (root.as_table().empty())
+        throw CaseError(path + ": the case file holds no keys (give at least 'scenario'; the defaults are in the README)");
     for (const std::string& o : overrides) apply_override(root, o);
 
     const CaseReader reader(path);
@@ -771,6 +774,8 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
     for (const std::string& o : overrides) spec.case_text += "# --set " + one_line(o) + "\n";
     return spec;
 }
+
+std::string override_key(const std::string& text) { return trim(text.substr(0, text.find('='))); }
 
 std::vector<std::string> case_keys()
 {

@@ -2,7 +2,8 @@
 // Reading a case file (TOML) into a typed SimulationSpec.
 //
 // Every key the file may contain is listed once, in the key table of case_file.cpp; case_keys()
-// returns that list. load_case() refuses, with a one-line CaseError that names the key:
+// returns that list. load_case() refuses, with a one-line CaseError that names the key (or says
+// that the file holds no keys at all):
 // unknown keys (with a "did you mean" hint), wrong types, impossible values, unknown enum strings,
 // TOML syntax errors (with the line), a missing file, and a time step too large for the contact law.
 #include "io/case_spec.hpp"
@@ -27,6 +28,9 @@ namespace wetdem::io {
 /// spec.case_dir (absolute directory of the case file).
 /// \throws CaseError with one line naming the offending key, file and (where known) line.
 SimulationSpec load_case(const std::string& path, const std::vector<std::string>& overrides);
+
+/// The dotted key of a `--set key=value` string (the text before the first '=', trimmed).
+std::string override_key(const std::string& text);
 
 /// Every accepted dotted key, in the order of the key table.
 std::vector<std::string> case_keys();

@@ -510,6 +510,23 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
 // the case of a checkpoint
 // ---------------------------------------------------------------------------------------------
 
+const std::vector<std::string>& restart_safe_keys()
+{
+    static const std::vector<std::string> keys{
+        "time.end_time",
+        "time.output_interval",         // series rows (and the snapshot / map sampling interval left at its default)
+        "output.progress_interval",
+        "output.snapshot_interval",     // a snapshot of another interval replaces its XDMF entry (io/snapshot.hpp)
+        "output.checkpoint_interval",
+        "observables.map_interval",     // the maps are means over their samples, whatever their spacing
+        "observables.angle_window",     // every angle row travels in the checkpoint; the window is applied at the end
+        "parallel.audit_interval",
+        "parallel.rebalance_threshold",  // the state is the same on any decomposition
+        "parallel.force_rebalance_step",
+    };
+    return keys;
+}
+
 SimulationSpec case_from_checkpoint(const CheckpointState& state, const std::string& path,
                                     const std::vector<std::string>& extra_overrides)
 {
@@ -537,6 +554,16 @@ SimulationSpec case_from_checkpoint(const CheckpointState& state, const std::str
     }
     std::error_code ec;
     fs::remove(tmp, ec);
+    // each override is a valid key and value (load_case): is it one that may change now?
+    const std::vector<std::string>& safe = restart_safe_keys();
+    for (const std::string& o : extra_overrides) {
+        const std::string key = override_key(o);
+        if (std::find(safe.begin(), safe.end(), key) != safe.end()) continue;
+        std::string list;
+        for (const std::string& k : safe) list += (list.empty() ? "" : ", ") + k;
+        throw CaseError("--restart " + path + ": --set " + key + " cannot change at a restart: the saved state was made "
+                        "with the checkpoint's value (keys that can change: " + list + ")");
+    }
     spec.case_text = state.case_text;
     for (const std::string& o : extra_overrides) {
         std::string one = o;

@@ -98,9 +98,19 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
 /// order. \throws CaseError, one line and the same on every rank, when the file is refused.
 [[nodiscard]] CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm);
 
+/// The keys a `--set` at a restart may change (README "Snapshots and restart"): they decide only
+/// where the run ends, when output is written, when checks run and how the ranks share the work
+/// (the state is the same on any decomposition). Every other key made the saved state what it is
+/// (materials, radii, liquid model, geometry, dt, contact law, init, neighbour skin, the bins and
+/// window of the maps summed so far) and cannot change at a restart: an allow-list, so that a key
+/// added later is refused until someone decides it is safe.
+[[nodiscard]] const std::vector<std::string>& restart_safe_keys();
+
 /// The case of a checkpoint: its case text loaded again with its overrides, then
 /// `extra_overrides` (--set at the restart) on top. case_text and case_dir are the checkpoint's
-/// (plus a "# --set" line per extra override). \throws CaseError.
+/// (plus a "# --set" line per extra override).
+/// \throws CaseError for a bad override (as load_case) and for one whose key is not in
+/// restart_safe_keys(), naming the key.
 [[nodiscard]] SimulationSpec case_from_checkpoint(const CheckpointState& state, const std::string& path,
                                                   const std::vector<std::string>& extra_overrides);
 

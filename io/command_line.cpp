@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -41,12 +42,16 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
             throw CLI::ValidationError("--end-time", "must be a finite number >= 0");
         if (cl.case_path.empty() && cl.restart.empty()) throw CLI::RequiredError("case (or --restart FILE)");
     } catch (const CLI::ParseError& e) {
-        if (rank == 0) {
-            exit_code = app.exit(e, std::cout, std::cerr);
-        } else {
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) {  // --help, --version
             std::ostringstream sink;  // other ranks stay silent but return the same code
-            exit_code = app.exit(e, sink, sink);
+            exit_code = rank == 0 ? app.exit(e, std::cout, std::cerr) : app.exit(e, sink, sink);
+            return std::nullopt;
         }
+        // a mistake: one line in wetdem's form, like every other error (drivers/run.cpp)
+        std::string message = e.what();
+        std::replace(message.begin(), message.end(), '\n', ' ');
+        if (rank == 0) std::cerr << "wetdem: error: " << message << " (wetdem --help lists the options)" << std::endl;
+        exit_code = e.get_exit_code();
         return std::nullopt;
     }
     if (end_opt->count() > 0) cl.end_time = end_time;

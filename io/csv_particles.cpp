@@ -12,9 +12,9 @@ namespace wetdem::io {
 namespace {
 
 /// The columns every particle file must have, in the order of the record's fields.
-enum Column { c_id, c_x, c_y, c_z, c_vx, c_vy, c_vz, c_wx, c_wy, c_wz, c_radius, c_film, k_num_columns };
-const std::array<const char*, k_num_columns> k_column_names = {"id", "x",  "y",  "z",  "vx",     "vy",
-                                                              "vz", "wx", "wy", "wz", "radius", "film"};
+enum Column { c_id, c_x, c_y, c_z, c_vx, c_vy, c_vz, c_wx, c_wy, c_wz, c_radius, c_film, c_liquid, k_num_columns };
+const std::array<const char*, k_num_columns> k_column_names = {"id", "x",  "y",  "z",      "vx",   "vy",    "vz",
+                                                              "wx", "wy", "wz", "radius", "film", "liquid"};
 constexpr int k_num_required = c_film;  // every column before `film` is required
 
 std::string trim(const std::string& s)
@@ -127,7 +127,9 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path)
         if (where[k] == k_absent)
             reader.fail(line_no, std::string("missing column '") + k_column_names[k] +
                                      "' (the header needs id,x,y,z,vx,vy,vz,wx,wy,wz,radius)");
-    const bool has_film = where[c_film] != k_absent;
+    // the liquid column (film + bridge shares, final.csv) is the starting film; else the film column
+    const int film_column = where[c_liquid] != k_absent ? c_liquid : c_film;
+    const bool has_film = where[film_column] != k_absent;
 
     std::vector<ParticleRecord> records;
     std::unordered_map<GlobalId, std::size_t> line_of_id;
@@ -150,9 +152,11 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path)
             reader.fail_field(line_no, where[c_radius], "radius", "radius must be > 0 (got " + fields[where[c_radius]] + ")");
         r.has_film = has_film;
         if (has_film) {
-            r.film = value(c_film);
+            const std::string name = k_column_names[film_column];
+            r.film = value(film_column);
             if (r.film < 0.0)
-                reader.fail_field(line_no, where[c_film], "film", "film must be >= 0 (got " + fields[where[c_film]] + ")");
+                reader.fail_field(line_no, where[film_column], name,
+                                  name + " must be >= 0 (got " + fields[where[film_column]] + ")");
         }
         const auto [it, inserted] = line_of_id.emplace(r.id, line_no);
         if (!inserted)
@@ -161,6 +165,7 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path)
         records.push_back(r);
     }
     if (in.bad()) throw CaseError(path + ": read error");
+    if (records.empty()) throw CaseError(path + ": no particles (the file has a header and no rows)");
     return records;
 }
 

@@ -9,12 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <numeric>
+#include <stdexcept>
 #include <vector>
 
 namespace wetdem::io {
 namespace {
 
-constexpr int k_doubles_per_particle = 11;  // x y z vx vy vz wx wy wz radius film
+constexpr int k_doubles_per_particle = 12;  // x y z vx vy vz wx wy wz radius film liquid
 
 std::string write_sorted(const std::string& path, const std::vector<std::uint64_t>& gids,
                          const std::vector<double>& values)
@@ -47,7 +48,8 @@ std::string write_sorted(const std::string& path, const std::vector<std::uint64_
 
 }  // namespace
 
-void write_final_csv(const ParticleStore& store, MPI_Comm comm, const std::string& path)
+void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
+                     const std::string& path)
 {
     int rank = 0;
     int size = 1;
@@ -56,6 +58,7 @@ void write_final_csv(const ParticleStore& store, MPI_Comm comm, const std::strin
 
     // 1. pack the owned particles
     const std::size_t n = store.num_owned();
+    if (!liquid.empty() && liquid.size() != n) throw std::invalid_argument("write_final_csv: one liquid value per owned particle");
     std::vector<std::uint64_t> gids(store.gid.begin(), store.gid.begin() + static_cast<std::ptrdiff_t>(n));
     std::vector<double> values;
     values.reserve(n * k_doubles_per_particle);
@@ -63,6 +66,7 @@ void write_final_csv(const ParticleStore& store, MPI_Comm comm, const std::strin
         for (const Vec3* w : {&store.x[i], &store.v[i], &store.omega[i]}) values.insert(values.end(), w->data(), w->data() + 3);
         values.push_back(store.radius[i]);
         values.push_back(store.film[i]);
+        values.push_back(liquid.empty() ? store.film[i] : liquid[i]);
     }
 
     // 2. every rank checks that the gathered doubles fit MPI's int counts

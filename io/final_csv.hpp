@@ -5,18 +5,26 @@
 #include <mpi.h>
 
 #include <string>
+#include <vector>
 
 namespace wetdem::io {
 
-/// Header of the file write_final_csv() writes.
-inline constexpr const char* k_final_csv_header = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film";
+/// Header of the file write_final_csv() writes. `film` is the particle's film alone; `liquid` is
+/// all of its liquid: film + its own share of each bridge + its wall bridges (the particle's
+/// liquid of DESIGN.md §3, physics::ParticleLiquid::own). Summed over the file, `liquid` is the
+/// run's total liquid; read_particle_csv() puts it back as film, so that a run started from the
+/// file begins with every drop (its bridges form again at the first step, from the films).
+inline constexpr const char* k_final_csv_header = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film,liquid";
 
 /// Gathers the owned particles of every rank to rank 0, which writes them sorted by id, every value
 /// with 17 significant digits (so that reading the file back gives the same doubles, bit for bit).
+/// `liquid` holds the `liquid` column of each owned particle, in store order (empty: the films,
+/// as in a dry run, where both are 0).
 /// The file is written as `path`.tmp and renamed, so a partly written file never has the final name.
 /// \pre collective over comm; ghosts, if any, are ignored.
 /// \post on return (on every rank) the complete file exists under `path`.
 /// \throws OutputError on every rank when rank 0 cannot write the file.
-void write_final_csv(const ParticleStore& store, MPI_Comm comm, const std::string& path);
+void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
+                     const std::string& path);
 
 }  // namespace wetdem::io

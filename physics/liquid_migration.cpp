@@ -192,14 +192,19 @@ ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& l
     ParticleLiquid out;
     out.liquid.assign(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
     out.bridges.assign(s.num_owned(), 0);
+    out.own = out.liquid;
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e) {
             const ContactHistory& h = history[e->pair];
             if (!h.wet) continue;
             out.liquid[i] += 0.5 * h.bridge_volume();
+            out.own[i] += e->is_first != 0 ? h.share_first : h.share_second;
             ++out.bridges[i];
         }
-        for (const WallHistory& w : s.wall_history[i]) out.liquid[i] += w.share_first;
+        for (const WallHistory& w : s.wall_history[i]) {
+            out.liquid[i] += w.share_first;
+            out.own[i] += w.share_first;
+        }
     }
     return out;
 }

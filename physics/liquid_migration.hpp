@@ -86,11 +86,14 @@ struct LiquidTally {
 
 /// Liquid held by each owned particle, the observable of the reference paper's Fig. 7D: its film
 /// plus half of each of its particle-particle bridges plus the whole of its wall bridges, m^3
-/// (summed over all particles this is the total liquid); and the number of its particle-particle
-/// bridges.
+/// (summed over all particles this is the total liquid); the number of its particle-particle
+/// bridges; and `own`: its film plus its own share of each bridge plus its wall bridges, m^3 —
+/// the liquid that is the particle's (DESIGN.md §3), which final.csv carries so that a run
+/// continued from it starts with every drop (io/final_csv.hpp).
 struct ParticleLiquid {
     std::vector<double> liquid;
     std::vector<int> bridges;
+    std::vector<double> own;
 };
 [[nodiscard]] ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list,
                                                  const std::vector<ContactHistory>& history);

@@ -184,6 +184,60 @@ set_tests_properties(${_io4_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 
 # ==============================================================================================
 
 # ==============================================================================================
+# BEGIN issue #13: nothing lost at the edges (continuation, restart overrides, bad input)
+# ==============================================================================================
+#   ctest -R "^edges_" --output-on-failure
+set(_edges_out ${CMAKE_BINARY_DIR}/edges)
+set(_edges_tests)
+# A wet run continued from its final.csv starts with the liquid it ended with (bridges included).
+foreach(_np 1 3)
+  add_test(NAME edges_csv_continuation_np${_np}
+           COMMAND ${_io4_dir}/csv_continuation.sh ${_io4_tools} --case ${_io4_wet_case} --np ${_np} --steps 400
+                   --dt 2.5e-6 --out ${_edges_out}/continuation_np${_np})
+  set_tests_properties(edges_csv_continuation_np${_np} PROPERTIES PROCESSORS ${_np}
+                       PASS_REGULAR_EXPRESSION "csv_continuation.sh: OK")
+  list(APPEND _edges_tests edges_csv_continuation_np${_np})
+endforeach()
+# A plain --restart heads for the interrupted run's end time (case file, --set or --end-time).
+add_test(NAME edges_restart_end_time
+         COMMAND ${_io4_dir}/restart_end_time.sh ${_io4_tools} --case ${_io4_dir}/drum_spun.toml --steps 40 --dt 2.5e-6
+                 --np 1 --np-restart 2 --out ${_edges_out}/end_time)
+set_tests_properties(edges_restart_end_time PROPERTIES PROCESSORS 2 PASS_REGULAR_EXPRESSION "restart_end_time.sh: OK")
+list(APPEND _edges_tests edges_restart_end_time)
+# --set at a restart of a key outside io::restart_safe_keys(): one line naming the key.
+function(_edges_error_test name np expected)
+  add_test(NAME edges_error_${name}_np${np}
+           COMMAND ${_io4_dir}/expect_error.sh "${expected}" -- ${MPIEXEC_EXECUTABLE} -n ${np} --oversubscribe
+                   $<TARGET_FILE:wetdem> ${ARGN})
+  set_tests_properties(edges_error_${name}_np${np} PROPERTIES PROCESSORS ${np}
+                       PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+  set(_edges_tests ${_edges_tests} edges_error_${name}_np${np} PARENT_SCOPE)
+endfunction()
+foreach(_np 1 3)
+  foreach(_set liquid.beta=0.3 particle.radius=1e-3 time.dt=2e-6 drum.radius=0.05 contact.model=linear)
+    string(REGEX REPLACE "=.*" "" _key ${_set})
+    _edges_error_test(restart_${_key} ${_np} "--set ${_key} cannot change at a restart"
+                      --restart ${_io4_out}/bad/good.h5 --out ${_edges_out}/refused --set ${_set})
+    set_tests_properties(edges_error_restart_${_key}_np${_np} PROPERTIES FIXTURES_REQUIRED io4_bad_files)
+  endforeach()
+endforeach()
+# Bad input, refused at load on 1 and 2 ranks with one line that names the problem.
+foreach(_np 1 2)
+  _edges_error_test(empty_case ${_np} "holds no keys" ${_io4_dir}/empty_case.toml --out ${_edges_out}/bad_input)
+  _edges_error_test(no_particles ${_np} "no particles" ${_io4_dir}/drum_spun.toml --out ${_edges_out}/bad_input
+                    --set init.csv_file=no_particles.csv)
+  _edges_error_test(overlapping_beads ${_np} "particles 4 and 9 overlap by 0.0025 m = 200 % of the smaller radius"
+                    ${_io4_dir}/drum_spun.toml --out ${_edges_out}/bad_input --set init.csv_file=overlapping_beads.csv)
+  _edges_error_test(unknown_option ${_np} "The following argument was not expected: --frobnicate"
+                    ${_io4_dir}/drum_spun.toml --frobnicate)
+  _edges_error_test(no_case ${_np} "is required" --out ${_edges_out}/bad_input)
+endforeach()
+set_tests_properties(${_edges_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 300)
+# ==============================================================================================
+# END issue #13
+# ==============================================================================================
+
+# ==============================================================================================
 # BEGIN issue #5: scripts/sweep and scripts/plot (tests/cli/plot_small_run.sh, about a minute)
 # ==============================================================================================
 # Helper checks, every figure from synthetic runs (tests/cli/fake_run.py), a dry + wet sweep of

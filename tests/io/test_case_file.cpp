@@ -16,6 +16,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+/// The smallest case file that is not empty: every other key takes its default.
+const std::string k_minimal = "scenario = \"drum\"\n";
 
 /// The CaseError text of loading `text` (with overrides), or "(accepted)".
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {})
@@ -186,10 +188,18 @@ TEST_CASE("A full case file fills every member of the spec", "[io]")
     CHECK(s.case_dir == std::filesystem::path(dir.path()).lexically_normal().string());
 }
 
-TEST_CASE("An empty case file gives the documented defaults", "[io]")
+TEST_CASE("An empty case file is refused: it holds no keys", "[io]")
+{
+    CHECK_THAT(error_of(""), Contains("case.toml: the case file holds no keys"));
+    CHECK_THAT(error_of("# comments only\n\n   # and blank lines\n"), Contains("holds no keys"));
+    // --set lines do not make an empty file a case (a failed copy under a sweep's overrides)
+    CHECK_THAT(error_of("", {"drum.rpm=45"}), Contains("holds no keys"));
+}
+
+TEST_CASE("A case file with only the scenario gives the documented defaults", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec s = load_text(dir, "");
+    const SimulationSpec s = load_text(dir, k_minimal);
     const SimulationSpec d;
     CHECK(s.scenario == Scenario::Drum);
     CHECK(s.contact_model == ContactModel::HertzMindlin);
@@ -344,34 +354,34 @@ TEST_CASE("--set overrides values of the file and is validated like them", "[io]
 
 TEST_CASE("--set refuses unknown keys, bad values and malformed text, naming the override", "[io]")
 {
-    CHECK_THAT(error_of("", {"drum.rmp=3"}), Contains("--set drum.rmp=3: unknown key 'drum.rmp'"));
-    CHECK_THAT(error_of("", {"nosuch.key=3"}), Contains("unknown key 'nosuch'") && Contains("--set nosuch.key=3"));
-    CHECK_THAT(error_of("", {"drum.rpm=abc"}), Contains("--set drum.rpm=abc: 'drum.rpm' must be a number"));
-    CHECK_THAT(error_of("", {"particle.radius=-2"}), Contains("'particle.radius' must be > 0"));
-    CHECK_THAT(error_of("", {"contact.model=hertz"}), Contains("'contact.model' must be one of"));
-    CHECK_THAT(error_of("", {"drum.rpm"}), Contains("--set drum.rpm: expected key=value"));
-    CHECK_THAT(error_of("", {"=3"}), Contains("expected key=value"));
-    CHECK_THAT(error_of("", {"drum.rpm.x=3"}), Contains("'drum.rpm' is not a table"));
-    CHECK_THAT(error_of("", {"drum.rpm=1\n[x]"}), Contains("'drum.rpm' must be a number"));
+    CHECK_THAT(error_of(k_minimal, {"drum.rmp=3"}), Contains("--set drum.rmp=3: unknown key 'drum.rmp'"));
+    CHECK_THAT(error_of(k_minimal, {"nosuch.key=3"}), Contains("unknown key 'nosuch'") && Contains("--set nosuch.key=3"));
+    CHECK_THAT(error_of(k_minimal, {"drum.rpm=abc"}), Contains("--set drum.rpm=abc: 'drum.rpm' must be a number"));
+    CHECK_THAT(error_of(k_minimal, {"particle.radius=-2"}), Contains("'particle.radius' must be > 0"));
+    CHECK_THAT(error_of(k_minimal, {"contact.model=hertz"}), Contains("'contact.model' must be one of"));
+    CHECK_THAT(error_of(k_minimal, {"drum.rpm"}), Contains("--set drum.rpm: expected key=value"));
+    CHECK_THAT(error_of(k_minimal, {"=3"}), Contains("expected key=value"));
+    CHECK_THAT(error_of(k_minimal, {"drum.rpm.x=3"}), Contains("'drum.rpm' is not a table"));
+    CHECK_THAT(error_of(k_minimal, {"drum.rpm=1\n[x]"}), Contains("'drum.rpm' must be a number"));
 }
 
 TEST_CASE("The Hertz-Mindlin time step is limited by the Rayleigh time", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec defaults = load_text(dir, "");
+    const SimulationSpec defaults = load_text(dir, k_minimal);
     const double t_r = rayleigh_time_of(1.25e-3, 2500.0, 63e6, 0.21);
     CHECK(rayleigh_time(defaults.particle) == Approx(t_r).epsilon(1e-14));
 
     const std::string too_big = "time.dt=" + num(0.5 * t_r);
-    const std::string message = error_of("", {too_big});
+    const std::string message = error_of(k_minimal, {too_big});
     CHECK_THAT(message, Contains("'time.dt'") && Contains("Rayleigh time") && Contains("0.2 x"));
     CHECK_THAT(message, Contains("4.22"));  // T_R = 4.22e-05 s is quoted
 
-    const SimulationSpec ok = load_text(dir, "", {"time.dt=" + num(0.06 * t_r)});
+    const SimulationSpec ok = load_text(dir, k_minimal, {"time.dt=" + num(0.06 * t_r)});
     CHECK(ok.time.dt == Approx(0.06 * t_r).epsilon(1e-5));
 
     // a larger particle has a longer Rayleigh time, so the same step becomes acceptable
-    CHECK_NOTHROW(load_text(dir, "", {too_big, "particle.radius=5e-3"}));
+    CHECK_NOTHROW(load_text(dir, k_minimal, {too_big, "particle.radius=5e-3"}));
 }
 
 TEST_CASE("The linear law's time step is limited by the collision time", "[io]")
@@ -382,7 +392,7 @@ TEST_CASE("The linear law's time step is limited by the collision time", "[io]")
     const double t_c = k_pi * std::sqrt(0.5 * m / k_n);
     const std::vector<std::string> linear = {"contact.model=linear", "particle.stiffness=1e4"};
 
-    const SimulationSpec s = load_text(dir, "", linear);
+    const SimulationSpec s = load_text(dir, k_minimal, linear);
     CHECK(linear_collision_time(s.particle) == Approx(t_c).epsilon(1e-14));
 
     auto with_dt = [&](double dt) {
@@ -390,13 +400,13 @@ TEST_CASE("The linear law's time step is limited by the collision time", "[io]")
         o.push_back("time.dt=" + num(dt));
         return o;
     };
-    CHECK_THAT(error_of("", with_dt(0.5 * t_c)), Contains("'time.dt'") && Contains("collision time"));
-    CHECK_NOTHROW(load_text(dir, "", with_dt(0.06 * t_c)));
+    CHECK_THAT(error_of(k_minimal, with_dt(0.5 * t_c)), Contains("'time.dt'") && Contains("collision time"));
+    CHECK_NOTHROW(load_text(dir, k_minimal, with_dt(0.06 * t_c)));
 
     // a given collision time is used as it is
-    CHECK_THAT(error_of("", {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=4e-6"}),
+    CHECK_THAT(error_of(k_minimal, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=4e-6"}),
                Contains("collision time 1e-05 s"));
-    CHECK_NOTHROW(load_text(dir, "", {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=1e-6"}));
+    CHECK_NOTHROW(load_text(dir, k_minimal, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=1e-6"}));
 }
 
 TEST_CASE("Every key of the table is accepted by the loader", "[io]")

@@ -3,6 +3,7 @@
 // number of ranks, live contacts and liquid bridges included; bad files are refused on every
 // rank with one clear message; the rotation keeps the newest two; the stop flag reaches every rank.
 #include "drivers/simulation.hpp"
+#include "io/case_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/hdf5_common.hpp"
 #include "parallel/comm.hpp"
@@ -331,6 +332,38 @@ TEST_CASE("The case of a checkpoint comes back with its overrides, and --set on 
     CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {"drum.rmp=3"}), Contains("drum.rmp") && Contains("--set"));
     state.case_text += "[bogus]\nkey = 1\n";
     CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {}), Contains("checkpoint 'ck.h5' (its case text)") && Contains("bogus"));
+}
+
+TEST_CASE("At a restart only the keys of the allow-list may change; the others are refused naming the key", "[io]")
+{
+    io::CheckpointState state;
+    state.case_text = "scenario = \"drum\"\n[liquid]\nenabled = true\n";
+    state.overrides = {"liquid.beta=0.3"};  // the run's own --set lines are its case, not a change
+    // every safe key is accepted (with a value valid for it)
+    const std::vector<std::string> safe = {"time.end_time=3",        "time.output_interval=0.02", "output.progress_interval=1",
+                                           "output.snapshot_interval=0", "output.checkpoint_interval=100",
+                                           "observables.map_interval=0.01", "observables.angle_window=0.5",
+                                           "parallel.audit_interval=10", "parallel.rebalance_threshold=1.5",
+                                           "parallel.force_rebalance_step=7"};
+    CHECK(safe.size() == io::restart_safe_keys().size());
+    const io::SimulationSpec spec = io::case_from_checkpoint(state, "ck.h5", safe);
+    CHECK(spec.time.end_time == 3.0);
+    CHECK(spec.parallel.audit_interval == 10);
+    CHECK(spec.liquid.beta == 0.3);
+    // keys that made the saved state: each refused, naming it
+    for (const std::string& o : {"liquid.beta=0.5", "liquid.surface_tension=0.02", "particle.radius=1e-3",
+                                 "particle.youngs_modulus=1e7", "wall.friction=0.1", "drum.radius=0.05", "drum.rpm=45",
+                                 "time.dt=1e-6", "contact.model=linear", "init.seed=3", "neighbor.skin=1e-3",
+                                 "observables.map_window=0.1", "observables.bin_size=1e-3", "gravity=[0,0,-1]",
+                                 "box.wall_velocity.zhi=[1,0,0]", "time={end_time=3.0}"}) {
+        const std::string key = io::override_key(o);
+        INFO(o);
+        CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {"time.end_time=3", o}),
+                          Contains("--set " + key + " cannot change at a restart") && Contains("time.end_time, "));
+    }
+    // an unknown key is still reported as unknown (with its hint), a bad value as a bad value
+    CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {"time.end_tme=3"}), Contains("unknown key 'time.end_tme'"));
+    CHECK_THROWS_WITH(io::case_from_checkpoint(state, "ck.h5", {"time.end_time=-1"}), Contains("'time.end_time' must be >= 0"));
 }
 
 TEST_CASE("A long case text (beyond HDF5's 64 KiB compact attributes) survives a checkpoint", "[io][mpi]")

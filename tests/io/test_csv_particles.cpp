@@ -92,3 +92,27 @@ TEST_CASE("Particle CSV errors name the file, the line and the column", "[io]")
     const test::TempDir dir;
     CHECK_THROWS_WITH(read_particle_csv(dir.file("none.csv")), Contains("none.csv: cannot open"));
 }
+
+TEST_CASE("A particle CSV with a liquid column starts each particle with that liquid as its film", "[io]")
+{
+    const test::TempDir dir;
+    // final.csv's layout: film alone, then film + bridge shares
+    const std::string path = dir.write("final.csv", "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film,liquid\n"
+                                                    "1,0,0,0,0,0,0,0,0,0,1e-3,1e-12,3.5e-12\n"
+                                                    "2,0,0,0,0,0,0,0,0,0,1e-3,0,2e-12\n");
+    const std::vector<ParticleRecord> p = read_particle_csv(path);
+    REQUIRE(p.size() == 2);
+    CHECK(p[0].has_film);
+    CHECK(p[0].film == 3.5e-12);
+    CHECK(p[1].film == 2e-12);
+    // a liquid column alone is enough; a negative one is refused naming it
+    CHECK(csv_error(k_header.substr(0, k_header.size() - 1) + ",liquid\n1,0,0,0,0,0,0,0,0,0,1e-3,0\n") == "(accepted)");
+    CHECK_THAT(csv_error("id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film,liquid\n1,0,0,0,0,0,0,0,0,0,1e-3,0,-1e-12\n"),
+               Contains("column 13 (liquid): liquid must be >= 0"));
+}
+
+TEST_CASE("A particle CSV with a header and no rows is refused: no particles", "[io]")
+{
+    CHECK_THAT(csv_error(k_header), Contains("p.csv: no particles"));
+    CHECK_THAT(csv_error("# a comment\n" + k_header + "\n# only comments below\n\n"), Contains("no particles"));
+}

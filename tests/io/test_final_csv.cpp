@@ -59,16 +59,21 @@ TEST_CASE("The final CSV holds every rank's particles once, sorted by id, and re
                         Vec3(value_of(g, 6), value_of(g, 7), value_of(g, 8)), 1e-3 + 1e-6 * g, 1.0, 1.0,
                         value_of(g, 10));
     }
+    // the liquid column (film + bridge shares) of each owned particle, in store order
+    std::vector<double> liquid;
+    for (int g = total - 1; g >= 0; --g)
+        if (g % size == rank) liquid.push_back(std::abs(value_of(g, 11)));
     // a ghost must not be written
     store.resize_ghosts(1);
     store.gid.back() = 99;
 
     const test::TempDir dir = test::TempDir::shared(MPI_COMM_WORLD);
     const std::string path = dir.file("final.csv");
-    write_final_csv(store, MPI_COMM_WORLD, path);
+    const bool with_liquid = GENERATE(false, true);
+    write_final_csv(store, with_liquid ? liquid : std::vector<double>{}, MPI_COMM_WORLD, path);
 
     if (rank == 0) {
-        CHECK(test::read_text_file(path).rfind("id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film\n", 0) == 0);
+        CHECK(test::read_text_file(path).rfind("id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film,liquid\n", 0) == 0);
         const std::vector<ParticleRecord> back = read_particle_csv(path);
         REQUIRE(back.size() == static_cast<std::size_t>(total));
         for (int g = 0; g < total; ++g) {
@@ -82,7 +87,8 @@ TEST_CASE("The final CSV holds every rank's particles once, sorted by id, and re
             }
             CHECK(bits(r.radius) == bits(1e-3 + 1e-6 * g));
             CHECK(r.has_film);
-            CHECK(bits(r.film) == bits(value_of(g, 10)));
+            // read back as the starting film: the liquid column (the film column without one)
+            CHECK(bits(r.film) == bits(with_liquid ? std::abs(value_of(g, 11)) : value_of(g, 10)));
         }
     }
 }
@@ -94,5 +100,5 @@ TEST_CASE("A final CSV that cannot be written fails on every rank", "[io][mpi]")
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     store.add_owned(static_cast<GlobalId>(rank), Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 1.0);
     const test::TempDir dir = test::TempDir::shared(MPI_COMM_WORLD);
-    CHECK_THROWS_AS(write_final_csv(store, MPI_COMM_WORLD, dir.file("no/such/dir/final.csv")), OutputError);
+    CHECK_THROWS_AS(write_final_csv(store, {}, MPI_COMM_WORLD, dir.file("no/such/dir/final.csv")), OutputError);
 }
