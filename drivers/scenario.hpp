@@ -22,13 +22,15 @@ struct Domain {
 [[nodiscard]] std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec);
 
 /// Largest overlap of two initial particles, as a fraction of the smaller radius, that
-/// make_initial_particles() accepts. Beds wetdem writes stay far below it: the spun-up drum of
-/// tests/data/drum_spun.csv (dry, 25 RPM, Hertz-Mindlin with the softened E = 63 MPa) has
-/// 0.53 % at most and 0.1 % typically. At 2 % of r the Hertz pair of the reference glass stores
-/// about 1.4e-6 J, which would throw the two beads apart at about 0.5 m/s, three times the speed
-/// of the drum's wall at 25 RPM: no state a run leaves gets there, while coincident beads (100 %)
-/// or a file in mm read as m are refused before they blow up.
-inline constexpr double k_max_initial_overlap = 0.02;
+/// make_initial_particles() accepts. Beds wetdem writes stay far below it (measured on final.csv
+/// files, Hertz-Mindlin with the softened E = 63 MPa at 25 RPM): the spun-up dry drum of
+/// tests/data/drum_spun.csv has 0.53 % at most (0.1 % typically), the same bed wet (beta = 0.6,
+/// 400 steps on) 0.71 %, where the capillary pull adds to gravity: 5 % leaves room for stronger
+/// liquids, faster drums and softer laws. At 5 % of r the Hertz pair of the reference glass
+/// stores about 1.4e-5 J, enough to throw the two beads apart at about 1.6 m/s, ten times the
+/// speed of the drum's wall: no state of a run gets there, while coincident beads (200 %) or a
+/// file in mm read as m are refused before they blow up.
+inline constexpr double k_max_initial_overlap = 0.05;
 
 /// The initial particles: a jittered simple-cubic lattice filled from the bottom (ids 1..N in
 /// order of height; jitter and velocities keyed by id), or the CSV file of the case.

@@ -49,11 +49,11 @@ TEST_CASE("The spun-up drum bed loads: its overlaps lie below the refusal thresh
 TEST_CASE("Two beads overlapping above the threshold are refused naming both ids and the overlap", "[drivers]")
 {
     const test::TempDir dir;
-    REQUIRE(drivers::k_max_initial_overlap == 0.02);
-    CHECK(load_error(dir.write("below.csv", pair_csv(0.019))) == "(accepted)");
-    const std::string above = load_error(dir.write("above.csv", pair_csv(0.024)));
-    CHECK_THAT(above, Contains("particles 3 and 12 overlap by 3e-05 m = 2.4 % of the smaller radius") &&
-                          Contains("above 2 % are refused"));
+    REQUIRE(drivers::k_max_initial_overlap == 0.05);
+    CHECK(load_error(dir.write("below.csv", pair_csv(0.045))) == "(accepted)");
+    const std::string above = load_error(dir.write("above.csv", pair_csv(0.06)));
+    CHECK_THAT(above, Contains("particles 3 and 12 overlap by 7.5e-05 m = 6 % of the smaller radius") &&
+                          Contains("above 5 % are refused"));
     // unequal radii: the fraction is of the smaller one (0.5 mm overlap of a 1 mm and a 5 mm bead: 50 %)
     const std::string unequal = load_error(dir.write(
         "unequal.csv", "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n1,0,0,-0.04,0,0,0,0,0,0,5e-3\n2,0.0055,0,-0.04,0,0,0,0,0,0,1e-3\n"));
