@@ -6,7 +6,8 @@
 // Layout (units SI; every dataset has a "checksum" attribute that the reader verifies):
 //   /  attributes: creator = "wetdem", kind = "checkpoint", format_version, step, time, dt,
 //      liquid_initial (m^3, for the drift audit), wall_angle (rad), wall_angular_velocity
-//      (rad/s, 3), case_text, case_dir, case_overrides (the --set strings, one a line),
+//      (rad/s, 3), case_text, case_dir, case_overrides (the --set strings, one a line, and
+//      time.end_time=T for an --end-time T),
 //      particles, contacts (counts), ranks (that wrote it), walls (W, of the case),
 //      random_state, units, wetdem_version, git_commit (of the binary that wrote it),
 //      run_commits (every binary that advanced the run, one commit a line, oldest first)

@@ -351,9 +351,9 @@ TEST_CASE("At a restart only the keys of the allow-list may change; the others a
     CHECK(spec.parallel.audit_interval == 10);
     CHECK(spec.liquid.beta == 0.3);
     // keys that made the saved state: each refused, naming it
-    for (const std::string& o : {"liquid.beta=0.5", "liquid.surface_tension=0.02", "particle.radius=1e-3",
+    for (const char* o : {"liquid.beta=0.5", "liquid.surface_tension=0.02", "particle.radius=1e-3",
                                  "particle.youngs_modulus=1e7", "wall.friction=0.1", "drum.radius=0.05", "drum.rpm=45",
-                                 "time.dt=1e-6", "contact.model=linear", "init.seed=3", "neighbor.skin=1e-3",
+                                 "time.dt=1e-6", "contact.model=hertz_mindlin", "init.seed=3", "neighbor.skin=1e-3",
                                  "observables.map_window=0.1", "observables.bin_size=1e-3", "gravity=[0,0,-1]",
                                  "box.wall_velocity.zhi=[1,0,0]", "time={end_time=3.0}"}) {
         const std::string key = io::override_key(o);
