@@ -214,7 +214,7 @@ function(_edges_error_test name np expected)
   set(_edges_tests ${_edges_tests} edges_error_${name}_np${np} PARENT_SCOPE)
 endfunction()
 foreach(_np 1 3)
-  foreach(_set liquid.beta=0.3 particle.radius=1e-3 time.dt=2e-6 drum.radius=0.05 contact.model=linear)
+  foreach(_set liquid.beta=0.3 particle.radius=1e-3 time.dt=2e-6 drum.radius=0.05 wall.friction=0.5)
     string(REGEX REPLACE "=.*" "" _key ${_set})
     _edges_error_test(restart_${_key} ${_np} "--set ${_key} cannot change at a restart"
                       --restart ${_io4_out}/bad/good.h5 --out ${_edges_out}/refused --set ${_set})

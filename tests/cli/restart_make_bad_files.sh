@@ -25,6 +25,7 @@ fail() { echo "restart_make_bad_files.sh: FAILED: $*" >&2; exit 1; }
 [ -n "$mpiexec" ] && [ -n "$wetdem" ] && [ -n "$case_file" ] && [ -n "$out" ] || { echo "usage: see the header" >&2; exit 2; }
 
 rm -rf "$out"
+mkdir -p "$(dirname "$out")" || fail "cannot create the parent of $out"  # the log goes beside DIR
 "$mpiexec" -n 2 --oversubscribe "$wetdem" "$case_file" --out "$out/run" --end-time 5e-5 >"$out.log" 2>&1 ||
     { cat "$out.log"; fail "the run failed"; }
 good=$(ls "$out"/run/checkpoint_*.h5 | tail -n 1)
