@@ -178,7 +178,7 @@ def write(campaign, claims, figures, path):
         lines.append("- `%s`: %s" % (g, what))
     lines.append("")
     header = ["run", "code", "turned for (s)", "window (s)", "samples", "angle (°)", "τ_int (s)",
-              "steady state (2nd − 1st half)", "liquid drift", "bridges", "code commit"]
+              "steady state (2nd − 1st half)", "liquid drift", "bridges", "code commits (every binary that advanced the run)"]
     rows = [run_row(c.present[k]) for k in R.expected() if k in c.present]
     lines += table(header, rows) if rows else ["No run has finished yet."]
     lines.append("")

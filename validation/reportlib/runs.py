@@ -117,10 +117,19 @@ class WetdemRun:
         self.bridges = self.window.mean_of("bridges")
         self.bridges_per_contact = self.window.ratio("bridges", "contacts")
         self.drift = PLOT.number(s, "liquid_relative_drift")
-        commit = s.get("git_commit")
         self.code = "wetdem"
         self.version = str(s.get("wetdem_version", "")) or None
-        self.commit = (str(commit)[:10] + ("+modified" if s.get("git_tree_modified") else "")) if commit else None
+        self.commit = commits_label(s)
+
+
+def commits_label(summary):
+    """The commits that made a run, short: every binary that advanced it (run_commits, oldest
+    first, "+modified" kept), else the one that wrote the summary (git_commit), else None."""
+    commits = str(summary.get("run_commits", "")).split()
+    if not commits and summary.get("git_commit"):
+        commits = [str(summary["git_commit"]) + ("+modified" if summary.get("git_tree_modified") else "")]
+    short = [c.split("+")[0][:10] + ("+modified" if c.endswith("+modified") else "") for c in commits]
+    return ", ".join(short) or None
 
 
 class PeerRun:
