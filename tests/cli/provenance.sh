@@ -23,8 +23,11 @@ line=$("$wetdem" --version) || fail "--version exited non-zero"
     fail "unexpected --version line: '$line'"
 commit=${BASH_REMATCH[1]}
 label=$commit; [[ -n ${BASH_REMATCH[2]} ]] && label="$commit+modified"
+# the commit must be the source tree's HEAD or one before it (validation/campaign commits results
+# while a build stands; a commit that is not in the history at all is wrong)
 if head=$(git -C "$source_dir" rev-parse HEAD 2>/dev/null); then
-    [[ $commit == "$head" ]] || fail "--version names commit $commit, the source tree is at $head (rebuild?)"
+    git -C "$source_dir" merge-base --is-ancestor "$commit" "$head" 2>/dev/null ||
+        fail "--version names commit $commit, which is not in the history of the source tree (HEAD $head)"
 fi
 
 # 2. a run of 200 steps with a checkpoint at step 100 and snapshots, then a restart from it

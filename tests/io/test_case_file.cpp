@@ -246,7 +246,7 @@ TEST_CASE("The wall inherits material keys it does not give, and keeps its own",
 TEST_CASE("rolling_model defaults to epsd2, parses both laws, and the wall takes the particle's", "[io][rolling]")
 {
     const test::TempDir dir;
-    const SimulationSpec none = load_text(dir, "");
+    const SimulationSpec none = load_text(dir, k_minimal);
     CHECK(none.particle.material.rolling_model == RollingModel::Epsd2);
     CHECK(none.wall.rolling_model == RollingModel::Epsd2);
 
@@ -258,7 +258,7 @@ TEST_CASE("rolling_model defaults to epsd2, parses both laws, and the wall takes
     CHECK(own.particle.material.rolling_model == RollingModel::ConstantTorque);
     CHECK(own.wall.rolling_model == RollingModel::Epsd2);
 
-    const SimulationSpec wall_only = load_text(dir, "", {"wall.rolling_model=constant_torque"});  // bare word
+    const SimulationSpec wall_only = load_text(dir, k_minimal, {"wall.rolling_model=constant_torque"});  // bare word
     CHECK(wall_only.particle.material.rolling_model == RollingModel::Epsd2);
     CHECK(wall_only.wall.rolling_model == RollingModel::ConstantTorque);
 
@@ -280,7 +280,7 @@ TEST_CASE("A bad rolling_model is refused in one line that names the key", "[io]
         CHECK_THAT(message, Contains(expected));
         CHECK(message.find('\n') == std::string::npos);
     }
-    CHECK_THAT(error_of("", {"particle.rolling_model=spring"}),
+    CHECK_THAT(error_of(k_minimal, {"particle.rolling_model=spring"}),
                Contains("--set particle.rolling_model=spring: 'particle.rolling_model' must be one of"));
 }
 
