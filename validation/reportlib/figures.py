@@ -12,6 +12,16 @@ FIGURES = ["fig2_angle_vs_rpm.png", "fig2_surface_profiles.png", "fig3_flow_maps
            "fig5_bridge_pdf.png", "fig6_angle_vs_capillary_force.png", "fig7_maps.png", "angle_series.png"]
 
 
+def unique(runs):
+    """The runs without repeats (the Bo = 0.684 point of the Bond sweep is a run of wet_beta_cd)."""
+    seen, out = set(), []
+    for run in runs:
+        if id(run) not in seen:
+            seen.add(id(run))
+            out.append(run)
+    return out
+
+
 def _runs(campaign, group, extra=()):
     keys = sorted(k for k in campaign.present if k.startswith(group + "/")) + [k for k in extra if k in campaign.present]
     out = []
@@ -31,7 +41,7 @@ def draw(campaign, out):
     beta_cd = _runs(campaign, "wet_beta_cd")
     bond = _runs(campaign, "wet_bond", [REFERENCE_WET])
     jobs = [(PLOT.fig2, dry), (PLOT.fig3, dry), (PLOT.fig4, beta_cd + dry), (PLOT.fig5, beta_cd),
-            (PLOT.fig6, bond + dry), (PLOT.fig7, bond), (PLOT.angle_series, dry + beta_cd + bond)]
+            (PLOT.fig6, bond + dry), (PLOT.fig7, bond), (PLOT.angle_series, unique(dry + beta_cd + bond))]
     written = []
     for fn, runs in jobs:
         if not runs:
