@@ -4,6 +4,14 @@
 
 namespace wetdem {
 
+const Incidence* NeighborList::find_incidence(const ParticleStore& store, std::size_t i, GlobalId partner) const noexcept
+{
+    auto partner_gid = [&](const Incidence& e) { return store.gid[e.is_first ? second[e.pair] : first[e.pair]]; };
+    const Incidence* e = std::lower_bound(incident_begin(i), incident_end(i), partner,
+                                          [&](const Incidence& x, GlobalId gid) { return partner_gid(x) < gid; });
+    return e != incident_end(i) && partner_gid(*e) == partner ? e : nullptr;
+}
+
 void NeighborList::build(const ParticleStore& store, const CellGrid& grid, double margin,
                          const std::vector<std::pair<std::uint32_t, std::uint32_t>>& extra)
 {

@@ -41,6 +41,8 @@ public:
     /// Incident pairs of owned particle i, sorted by partner gid.
     [[nodiscard]] const Incidence* incident_begin(std::size_t i) const noexcept { return incidence.data() + offset[i]; }
     [[nodiscard]] const Incidence* incident_end(std::size_t i) const noexcept { return incidence.data() + offset[i + 1]; }
+    /// The incidence of owned particle i with the particle of global id `partner`, or nullptr.
+    [[nodiscard]] const Incidence* find_incidence(const ParticleStore& store, std::size_t i, GlobalId partner) const noexcept;
 
     std::vector<std::uint32_t> first, second;  ///< pair ends, gid[first] < gid[second]
     std::vector<std::uint32_t> offset;         ///< CSR offsets into `incidence`, size num_owned + 1

@@ -253,6 +253,7 @@ std::optional<std::string> Simulation::audit()
 {
     timer_.restart();
     auto result = parallel::audit_particles(store_, census_, step_, comm_);
+    if (!result && liquid_) result = parallel::audit_bridges(store_, list_, pair_history_, halo_, step_, comm_);
     if (!result && liquid_) {
         const double drift = liquid_drift();
         if (!(std::abs(drift) <= k_max_liquid_drift)) {
@@ -383,13 +384,8 @@ void Simulation::reconcile_bridges()
     for (std::size_t at = 0; at + sizeof(Offer) <= in.size(); at += sizeof(Offer)) {
         Offer record;
         std::memcpy(&record, in.data() + at, sizeof(Offer));
-        const std::uint32_t i = owned_index_.at(record.to);
-        const Incidence* begin = list_.incident_begin(i);
-        const Incidence* end = list_.incident_end(i);
-        const Incidence* e = std::lower_bound(begin, end, record.from, [&](const Incidence& x, GlobalId gid) {
-            return store_.gid[x.is_first ? list_.second[x.pair] : list_.first[x.pair]] < gid;
-        });
-        if (e == end || store_.gid[e->is_first ? list_.second[e->pair] : list_.first[e->pair]] != record.from)
+        const Incidence* e = list_.find_incidence(store_, owned_index_.at(record.to), record.from);
+        if (e == nullptr)
             throw std::logic_error("bridge reconciliation: particle " + std::to_string(record.to) + " has no pair with " +
                                    std::to_string(record.from));
         physics::BridgeOffer& theirs = liquid_step_.touch(e->pair, pair_history_[e->pair]).end[e->is_first ? 1 : 0];
@@ -403,6 +399,14 @@ std::optional<ContactHistory> Simulation::contact_history(GlobalId a, GlobalId b
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
         if (store_.gid[list_.first[p]] == key.first && store_.gid[list_.second[p]] == key.second) return pair_history_[p];
     return std::nullopt;
+}
+
+std::vector<std::pair<PairKey, ContactHistory*>> Simulation::listed_pairs_for_test()
+{
+    std::vector<std::pair<PairKey, ContactHistory*>> out;
+    for (std::size_t p = 0; p < list_.num_pairs(); ++p)
+        out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &pair_history_[p]});
+    return out;
 }
 
 std::vector<std::pair<PairKey, ContactHistory>> Simulation::live_contacts() const

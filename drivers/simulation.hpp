@@ -71,7 +71,9 @@ public:
     /// Re-partitions the domain at the next step, whatever the imbalance (tests, benchmarks).
     void request_rebalance() noexcept { rebalance_requested_ = true; }
 
-    /// Count, id checksum and finiteness checks. Collective; the message is the same on all ranks.
+    /// Count, id checksum and finiteness checks; in a wet run also films and bridge shares >= 0
+    /// and both copies of every cross-rank bridge bit-equal (parallel::audit_bridges), then the
+    /// liquid drift. Collective; the message is the same on all ranks.
     [[nodiscard]] std::optional<std::string> audit();
 
     [[nodiscard]] std::int64_t step() const noexcept { return step_; }
@@ -123,6 +125,10 @@ public:
 
     /// History of the contact between two particles, if this rank lists the pair.
     [[nodiscard]] std::optional<ContactHistory> contact_history(GlobalId a, GlobalId b) const;
+
+    /// For tests only (corrupting a copy to see the audit catch it): every pair this rank lists,
+    /// with its writable history; valid until the next step.
+    [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory*>> listed_pairs_for_test();
 
     /// The live contacts whose lower-gid particle this rank owns (each contact on one rank).
     [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> live_contacts() const;
