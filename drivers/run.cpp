@@ -57,18 +57,11 @@ struct OutputCost {
     std::uintmax_t snapshot_bytes = 0, checkpoint_bytes = 0;  // of the last one
 };
 
-std::string short_number(double x)
+/// x with `digits` significant digits: 9 for messages, 17 to read back as the same double.
+std::string number_text(double x, int digits = 9)
 {
     char text[32];
-    std::snprintf(text, sizeof text, "%.9g", x);
-    return text;
-}
-
-/// 17 significant digits: reads back as the same double.
-std::string exact_number(double x)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", x);
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
     return text;
 }
 
@@ -141,7 +134,7 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         run_commits = checkpoint->run_commits;
         if (spec.time.dt != checkpoint->dt)
             throw io::CaseError("--restart " + cl.restart + ": time.dt cannot change at a restart (the checkpoint's is " +
-                                short_number(checkpoint->dt) + " s)");
+                                number_text(checkpoint->dt) + " s)");
     } else {
         spec = io::load_case(cl.case_path, cl.overrides);
     }
@@ -150,12 +143,12 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         if (!(*cl.end_time >= 0.0)) throw io::CaseError("--end-time must be >= 0");
         spec.time.end_time = *cl.end_time;
         // kept with the --set lines of the checkpoints: a plain --restart heads for the same end
-        overrides.push_back("time.end_time=" + exact_number(*cl.end_time));
+        overrides.push_back("time.end_time=" + number_text(*cl.end_time, 17));
     }
     const auto n_steps = static_cast<std::int64_t>(std::llround(spec.time.end_time / spec.time.dt));
     if (checkpoint && n_steps < checkpoint->step)
-        throw io::CaseError("--restart " + cl.restart + ": the end time " + short_number(spec.time.end_time) +
-                            " s lies before the checkpoint's time " + short_number(checkpoint->time) +
+        throw io::CaseError("--restart " + cl.restart + ": the end time " + number_text(spec.time.end_time) +
+                            " s lies before the checkpoint's time " + number_text(checkpoint->time) +
                             " s (give a later --end-time)");
     if (!restarting) io::prepare_output_dir(cl.out_dir);
     std::optional<Simulation> sim_holder;
