@@ -4,6 +4,7 @@
 #include "io/checkpoint.hpp"
 
 #include "io/case_file.hpp"
+#include "io/disk_room.hpp"
 #include "io/hdf5_common.hpp"
 #include "io/root_status.hpp"
 #include "io/snapshot_order.hpp"
@@ -20,6 +21,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace wetdem::io {
@@ -309,7 +311,12 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const std::string tmp = path + ".tmp";
     const std::string context = "checkpoint '" + path + "'";
     h5::H5Status status;
-    h5::Handle file = h5::create_parallel_file(tmp, comm, status);
+    const std::uint64_t size_bound =
+        pb.total * (sizeof(ParticleRow) - (k_max_walls - walls) * sizeof(PlainHistory)) + cb.total * sizeof(ContactRow) +
+        (state.map_sums.size() + state.angle_series.size()) * sizeof(double) + state.case_text.size() +
+        state.case_dir.size() + join_lines(state.overrides).size() + join_lines(state.run_commits).size() +
+        k_hdf5_metadata_allowance;
+    h5::Handle file = h5::create_parallel_file(tmp, size_bound, comm, status);
     status.agree(comm, context);
     const hid_t root = file.get();
     h5::write_attribute(root, "creator", std::string("wetdem"), status);
@@ -391,11 +398,21 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
                        state.angle_series.data(), "s, deg", comm, status);
     }
     status.check(file.close(), "closing the file");
-    status.agree(comm, context);
-
     std::string error;
-    if (parallel::rank(comm) == 0 && std::rename(tmp.c_str(), path.c_str()) != 0)
-        error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    if (status.any_failed(comm, error)) {
+        // a half-written file is no checkpoint: take it away (it may fill the disk)
+        if (parallel::rank(comm) == 0) std::remove(tmp.c_str());
+        throw OutputError(context + ": " + error);
+    }
+    // on the disk before it takes the checkpoint's name, so that a crash of the machine right
+    // after the rename cannot leave a checkpoint_*.h5 with missing blocks
+    if (parallel::rank(comm) == 0) {
+        const int fd = ::open(tmp.c_str(), O_RDONLY);
+        if (fd < 0 || ::fsync(fd) != 0) error = "cannot flush '" + tmp + "' to the disk: " + std::strerror(errno);
+        if (fd >= 0) ::close(fd);
+        if (error.empty() && std::rename(tmp.c_str(), path.c_str()) != 0)
+            error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    }
     broadcast_root_error(comm, error);
 }
 

@@ -3,6 +3,7 @@
 // per dataset (see hdf5_common.hpp).
 #include "io/hdf5_common.hpp"
 
+#include "io/disk_room.hpp"
 #include "core/build_info.hpp"
 
 #include "core/keyed_random.hpp"
@@ -191,9 +192,15 @@ void H5Status::agree_input(MPI_Comm comm, const std::string& context) const
     if (any_failed(comm, message)) throw CaseError(context + ": " + message);
 }
 
-Handle create_parallel_file(const std::string& path, MPI_Comm comm, H5Status& status)
+Handle create_parallel_file(const std::string& path, std::uint64_t size_bound, MPI_Comm comm, H5Status& status)
 {
     silence_errors();
+    // a parallel file that fills the disk half way hangs HDF5's collective close: refuse first
+    const std::string no_room = why_no_room_for(path, size_bound);
+    if (!no_room.empty()) {
+        status.fail(no_room);
+        return {};
+    }
     Handle fapl(status.check_id(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate(file access)"), H5Pclose);
     if (!fapl.valid()) return {};
     status.check(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), "H5Pset_fapl_mpio");
@@ -449,29 +456,43 @@ void write_rows(hid_t loc, const std::string& name, Type type, const RowBlock& r
     if (!units.empty()) write_attribute(dset.get(), "units", units, status);
 }
 
+namespace {
+/// "group/name" of the link `name` of `loc` (without the leading "/").
+std::string path_in_file(hid_t loc, const std::string& name)
+{
+    char group[256] = {};
+    const ssize_t n = H5Iget_name(loc, group, sizeof group);
+    std::string path = n > 0 ? std::string(group, std::min<std::size_t>(static_cast<std::size_t>(n), sizeof group - 1)) : "";
+    if (!path.empty() && path.back() != '/') path += '/';
+    path += name;
+    return path.size() > 1 && path.front() == '/' ? path.substr(1) : path;
+}
+}  // namespace
+
 void read_rows(hid_t loc, const std::string& name, Type type, const RowBlock& rows, const std::vector<hsize_t>& row_shape,
                void* data, MPI_Comm comm, H5Status& status)
 {
+    const std::string where = path_in_file(loc, name);  // e.g. contacts/flags, not just flags
     std::vector<hsize_t> want{rows.total};
     want.insert(want.end(), row_shape.begin(), row_shape.end());
     // 1. shape and type, the same verdict on every rank (they all read the same file)
     std::string problem;
     Handle dset;
     if (!exists(loc, name)) {
-        problem = "no dataset '" + name + "'";
+        problem = "no dataset '" + where + "'";
     } else {
         dset = Handle(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
         const std::vector<hsize_t> shape = dataset_shape(loc, name);
         Handle dtype(dset.valid() ? H5Dget_type(dset.get()) : H5I_INVALID_HID, H5Tclose);
-        if (!dset.valid()) problem = "cannot open dataset '" + name + "'";
+        if (!dset.valid()) problem = "cannot open dataset '" + where + "'";
         else if (shape != want)
-            problem = "dataset '" + name + "' has shape " + shape_text(shape) + ", expected " + shape_text(want);
+            problem = "dataset '" + where + "' has shape " + shape_text(shape) + ", expected " + shape_text(want);
         else if (!dtype.valid() || H5Tequal(dtype.get(), file_type(type)) <= 0)
-            problem = "dataset '" + name + "' is not of " + type_name(type) + "s";
+            problem = "dataset '" + where + "' is not of " + type_name(type) + "s";
     }
     if (!problem.empty()) status.fail(problem);
     if (!all_ranks(problem.empty(), comm)) {
-        if (problem.empty()) status.fail("dataset '" + name + "' is damaged");
+        if (problem.empty()) status.fail("dataset '" + where + "' is damaged");
         return;
     }
     // 2. this rank's rows
@@ -483,7 +504,7 @@ void read_rows(hid_t loc, const std::string& name, Type type, const RowBlock& ro
         unsigned char dummy[8] = {};
         read_ok = status.check(H5Dread(dset.get(), memory_type(type), sel.memory.get(), sel.file.get(), dxpl.get(),
                                        rows.count > 0 && data != nullptr ? data : dummy),
-                               "reading dataset '" + name + "'");
+                               "reading dataset '" + where + "'");
     }
     // 3. the checksum of what all ranks read against the one written
     const std::uint64_t local =
@@ -491,7 +512,7 @@ void read_rows(hid_t loc, const std::string& name, Type type, const RowBlock& ro
     const std::uint64_t sum = sum_over_ranks(local, comm);
     const std::optional<std::uint64_t> expected = read_uint_attribute(dset.get(), "checksum");
     if (all_ranks(read_ok, comm) && expected && *expected != sum)
-        status.fail("dataset '" + name + "' does not match its checksum (the file is damaged)");
+        status.fail("dataset '" + where + "' does not match its checksum (the file is damaged)");
 }
 
 }  // namespace wetdem::io::h5

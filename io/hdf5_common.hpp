@@ -74,7 +74,10 @@ private:
 
 /// Creates (truncates) `path` for collective writing by every rank of comm (MPI-IO driver,
 /// file format of HDF5 1.8 or later so that long attributes such as the case text fit).
-[[nodiscard]] Handle create_parallel_file(const std::string& path, MPI_Comm comm, H5Status& status);
+/// `size_bound` is an upper bound of the file's size in bytes: when the disk or the file-size
+/// limit has no room for it, nothing is created and the failure is noted (disk_room.hpp).
+[[nodiscard]] Handle create_parallel_file(const std::string& path, std::uint64_t size_bound, MPI_Comm comm,
+                                          H5Status& status);
 /// Opens `path` read-only for collective reading by every rank of comm.
 [[nodiscard]] Handle open_parallel_file(const std::string& path, MPI_Comm comm, H5Status& status);
 /// Creates, opens read-write or opens read-only `path` in this process alone (default driver).

@@ -1,6 +1,7 @@
 // Collective snapshot files in global id order and the XDMF series beside them (see snapshot.hpp).
 #include "io/snapshot.hpp"
 
+#include "io/disk_room.hpp"
 #include "io/root_status.hpp"
 #include "io/snapshot_order.hpp"
 #include "parallel/comm.hpp"
@@ -40,7 +41,10 @@ SnapshotCounts write_snapshot(const std::string& path, const std::vector<Snapsho
 
     // 2. one file, every rank writes its rows of every dataset with one collective call
     h5::H5Status status;
-    h5::Handle file = h5::create_parallel_file(path, comm, status);
+    const std::uint64_t size_bound = prow.total * (sizeof(SnapshotParticle) + 2 * sizeof(std::int64_t)) +
+                                     crow.total * (sizeof(SnapshotContact) + 2 * sizeof(std::int64_t)) +
+                                     info.case_text.size() + k_hdf5_metadata_allowance;
+    h5::Handle file = h5::create_parallel_file(path, size_bound, comm, status);
     status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
 
     const hid_t root = file.get();

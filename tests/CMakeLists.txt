@@ -234,6 +234,23 @@ foreach(_np 1 2)
                     ${_io4_dir}/drum_spun.toml --frobnicate)
   _edges_error_test(no_case ${_np} "is required" --out ${_edges_out}/bad_input)
 endforeach()
+# Faults (tests/cli/faults.sh): kill -9 of one rank mid-run, and a disk or a file-size limit with
+# no room for the next checkpoint or snapshot (the tmpfs entries need root to mount).
+add_test(NAME edges_fault_kill_rank
+         COMMAND ${_io4_dir}/faults.sh kill-rank ${_io4_tools} --case ${_io4_wet_case} --dt 2.5e-6 --np 2 --np-restart 3
+                 --out ${_edges_out}/kill_rank)
+set_tests_properties(edges_fault_kill_rank PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "faults.sh kill-rank: OK")
+list(APPEND _edges_tests edges_fault_kill_rank)
+foreach(_limit tmpfs ulimit)
+  foreach(_file checkpoint snapshot)
+    add_test(NAME edges_fault_full_disk_${_limit}_${_file}
+             COMMAND ${_io4_dir}/faults.sh full-disk --limit ${_limit} --file ${_file} ${_io4_tools} --case ${_io4_wet_case}
+                     --dt 2.5e-6 --out ${_edges_out}/full_disk_${_limit}_${_file})
+    set_tests_properties(edges_fault_full_disk_${_limit}_${_file} PROPERTIES PROCESSORS 3
+                         PASS_REGULAR_EXPRESSION "faults.sh full-disk: OK")
+    list(APPEND _edges_tests edges_fault_full_disk_${_limit}_${_file})
+  endforeach()
+endforeach()
 set_tests_properties(${_edges_tests} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 300)
 # ==============================================================================================
 # END issue #13
