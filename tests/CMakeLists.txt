@@ -287,3 +287,20 @@ set_tests_properties(validation_report PROPERTIES TIMEOUT 1500 PASS_REGULAR_EXPR
 # ==============================================================================================
 # END issue #12
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #13 point 6: fuzzing of the inputs (tests/fuzz/fuzz_inputs.py, a few minutes)
+# ==============================================================================================
+# 300 seeded mutations of tests/fuzz/base_case.toml and base_particles.csv, 100 of the checkpoint
+# the unmutated case writes, and the mutations of tests/fuzz/regressions.json, each on 2 ranks for
+# a few steps: each runs with sane output or is refused with one "wetdem: error: " line, within
+# 10 s, never a crash or a hang. One mutation: the command the test prints, with --only case:N.
+#   ctest --test-dir build -R fuzz_inputs --output-on-failure
+add_test(NAME fuzz_inputs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_inputs.py --wetdem $<TARGET_FILE:wetdem>
+                 --mpiexec ${MPIEXEC_EXECUTABLE} --out ${CMAKE_BINARY_DIR}/fuzz_inputs)
+set_tests_properties(fuzz_inputs PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 1800 PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "fuzz_inputs.py: OK: ")
+# ==============================================================================================
+# END issue #13 point 6
+# ==============================================================================================
