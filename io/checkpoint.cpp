@@ -254,6 +254,74 @@ std::string validate(const std::string& path)
     return "";
 }
 
+bool finite3(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+
+/// The first bad value of a contact history ("" when it is fine): springs finite, shares finite and >= 0.
+std::string bad_history(const ContactHistory& h)
+{
+    if (!finite3(h.tangential_spring)) return "a non-finite tangential spring";
+    if (!finite3(h.rolling_spring)) return "a non-finite rolling spring";
+    if (!(std::isfinite(h.share_first) && h.share_first >= 0.0 && std::isfinite(h.share_second) && h.share_second >= 0.0))
+        return "a bridge share that is negative or not finite";
+    return "";
+}
+
+/// The values read by this rank (its slabs pb, cb of the id order): particle ids strictly ascending
+/// across all ranks, finite vectors, physical sizes, canonical contacts in ascending order, sane
+/// histories. The first problem of this rank goes to `status`. Collective.
+void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlock& cb, MPI_Comm comm, h5::H5Status& status)
+{
+    const CheckpointParticles& s = state.particles;
+    const std::size_t n = s.size(), m = state.contacts.size();
+    const auto particle = [&](std::size_t i) { return "particle " + std::to_string(s.gid[i]) + " (row " + std::to_string(i + pb.offset) + ")"; };
+    for (std::size_t i = 0; i < n && status.ok(); ++i) {
+        if (i > 0 && !(s.gid[i - 1] < s.gid[i])) status.fail("particle ids are not strictly ascending at row " + std::to_string(i + pb.offset));
+        else if (!(s.radius[i] > 0.0 && s.mass[i] > 0.0 && s.inertia[i] > 0.0 && std::isfinite(s.radius[i]) &&
+                   std::isfinite(s.mass[i]) && std::isfinite(s.inertia[i]) && std::isfinite(s.film[i]) && s.film[i] >= 0.0))
+            status.fail(particle(i) + " has an invalid radius, mass, inertia or film");
+        else if (!(finite3(s.x[i]) && finite3(s.v[i]) && finite3(s.omega[i]) && finite3(s.force[i]) && finite3(s.torque[i]) &&
+                   finite3(s.x_at_build[i])))
+            status.fail(particle(i) + " has a non-finite position, velocity, angular velocity, force or torque");
+        else
+            for (std::size_t w = 0; w < static_cast<std::size_t>(state.walls) && status.ok(); ++w)
+                if (const std::string bad = bad_history(s.wall_history[i][w]); !bad.empty())
+                    status.fail(particle(i) + " has " + bad + " with wall " + std::to_string(w));
+    }
+    for (std::size_t k = 0; k < m && status.ok(); ++k) {
+        const ContactRecord& c = state.contacts[k];
+        const std::string contact = "contact " + std::to_string(k + cb.offset) + " (particles " + std::to_string(c.first) + ", " +
+                                    std::to_string(c.second) + ")";
+        if (!(c.first < c.second)) status.fail(contact + " is not in canonical order (lower id first)");
+        else if (k > 0 && !(std::pair(state.contacts[k - 1].first, state.contacts[k - 1].second) < std::pair(c.first, c.second)))
+            status.fail(contact + " is not in ascending order (or repeats the one before)");
+        else if (const std::string bad = bad_history(c.history); !bad.empty()) status.fail(contact + " has " + bad);
+    }
+    // the order across the slabs: the last key of each rank's slab below the first of the next non-empty one
+    const auto ranks = static_cast<std::size_t>(parallel::size(comm)), me = static_cast<std::size_t>(parallel::rank(comm));
+    constexpr std::size_t k_slot = 8;  // per rank: has rows, first id, last id; has contacts, first pair, last pair
+    std::vector<unsigned long long> keys(k_slot * ranks, 0);
+    unsigned long long* mine = &keys[k_slot * me];
+    if (n > 0) mine[0] = 1, mine[1] = s.gid.front(), mine[2] = s.gid.back();
+    if (m > 0) {
+        mine[3] = 1;
+        mine[4] = state.contacts.front().first, mine[5] = state.contacts.front().second;
+        mine[6] = state.contacts.back().first, mine[7] = state.contacts.back().second;
+    }
+    parallel::allreduce(keys, parallel::Op::Max, comm);  // each slot is set by one rank only
+    for (std::size_t r = me + 1; r < ranks && n > 0; ++r)
+        if (const unsigned long long* next = &keys[k_slot * r]; next[0] == 1) {
+            if (!(s.gid.back() < next[1]) && status.ok())
+                status.fail("particle ids are not strictly ascending at row " + std::to_string(pb.offset + n));
+            break;
+        }
+    for (std::size_t r = me + 1; r < ranks && m > 0; ++r)
+        if (const unsigned long long* next = &keys[k_slot * r]; next[3] == 1) {
+            if (!(std::pair<unsigned long long, unsigned long long>(mine[6], mine[7]) < std::pair(next[4], next[5])) && status.ok())
+                status.fail("contacts are not in ascending order at row " + std::to_string(cb.offset + m));
+            break;
+        }
+}
+
 std::string replace_all(std::string text, const std::string& from, const std::string& to)
 {
     if (from.empty()) return text;
@@ -490,19 +558,16 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     }
     status.check(file.close(), "closing the file");
 
-    // the values themselves: ids ascending, contacts canonical, physical sizes
-    if (status.ok()) {
-        for (std::size_t i = 0; i < n && status.ok(); ++i) {
-            if (i > 0 && !(s.gid[i - 1] < s.gid[i])) status.fail("particle ids are not strictly ascending");
-            if (!(s.radius[i] > 0.0 && s.mass[i] > 0.0 && s.inertia[i] > 0.0 && std::isfinite(s.film[i])))
-                status.fail("particle " + std::to_string(s.gid[i]) + " has an invalid radius, mass, inertia or film");
-        }
-        for (std::size_t k = 0; k < m && status.ok(); ++k)
-            if (!(state.contacts[k].first < state.contacts[k].second))
-                status.fail("contact " + std::to_string(k + cb.offset) + " is not in canonical order (lower id first)");
-    }
+    check_values(state, pb, cb, comm, status);  // collective: on every rank, whatever its status
     status.agree_input(comm, context);
-    if (!(state.dt > 0.0)) throw CaseError(context + ": time step dt must be > 0");
+    if (!(state.dt > 0.0 && std::isfinite(state.dt))) throw CaseError(context + ": time step dt must be a finite number > 0");
+    if (state.step < 0) throw CaseError(context + ": attribute 'step' is negative (" + std::to_string(state.step) + ")");
+    if (!(std::isfinite(state.liquid_initial) && state.liquid_initial >= 0.0))
+        throw CaseError(context + ": attribute 'liquid_initial' must be a finite number >= 0");
+    if (!std::isfinite(state.wall_angle)) throw CaseError(context + ": attribute 'wall_angle' is not finite");
+    if (state.map_samples < 0 || state.map_samples > state.step + 1)
+        throw CaseError(context + ": attribute 'observables/samples' = " + std::to_string(state.map_samples) +
+                        " is not in [0, step + 1]");
     return state;
 }
 

@@ -24,6 +24,9 @@ const char* bad_field(const ParticleStore& s, std::size_t i)
     if (!finite(s.force[i])) return "force";
     if (!finite(s.torque[i])) return "torque";
     if (!std::isfinite(s.film[i])) return "film volume";
+    // finite speeds can still overflow the energy (a restart from an edited checkpoint, |w| = 1e308)
+    if (!std::isfinite(0.5 * s.mass[i] * s.v[i].squaredNorm() + 0.5 * s.inertia[i] * s.omega[i].squaredNorm()))
+        return "kinetic energy (its speed or spin overflows)";
     return nullptr;
 }
 
