@@ -1,5 +1,7 @@
 #include "drivers/observer.hpp"
 
+#include "drivers/step_count.hpp"
+
 #include "io/maps_file.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/nearby_copies.hpp"
@@ -25,7 +27,7 @@ Observer::Observer(const Simulation& sim)
     angle_start_ = end * (1.0 - o.angle_window);
     map_start_ = std::max(0.0, end - o.map_window);
     const double interval = o.map_interval > 0.0 ? o.map_interval : spec.time.output_interval;
-    map_every_ = std::max<std::int64_t>(1, std::llround(interval / spec.time.dt));
+    map_every_ = std::max<std::int64_t>(1, steps_of(interval, spec.time.dt));
     if (spec.scenario != io::Scenario::Drum) return;
     const double bin = physics::angle_bin_size(o.bin_size, spec.particle.radius);
     section_ = physics::CrossSection::for_drum(spec.drum.radius, spec.drum.width, bin);

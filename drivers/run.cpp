@@ -4,6 +4,7 @@
 #include "drivers/observer.hpp"
 #include "drivers/run_summary.hpp"
 #include "drivers/simulation.hpp"
+#include "drivers/step_count.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/command_line.hpp"
@@ -145,7 +146,11 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
         // kept with the --set lines of the checkpoints: a plain --restart heads for the same end
         overrides.push_back("time.end_time=" + number_text(*cl.end_time, 17));
     }
-    const auto n_steps = static_cast<std::int64_t>(std::llround(spec.time.end_time / spec.time.dt));
+    const std::int64_t n_steps = steps_of(spec.time.end_time, spec.time.dt);
+    if (n_steps >= k_max_steps)
+        throw io::CaseError("the end time " + number_text(spec.time.end_time) + " s is " +
+                            number_text(spec.time.end_time / spec.time.dt, 3) + " time steps of " + number_text(spec.time.dt) +
+                            " s, more than a run can count (" + number_text(static_cast<double>(k_max_steps), 3) + ")");
     if (checkpoint && n_steps < checkpoint->step)
         throw io::CaseError("--restart " + cl.restart + ": the end time " + number_text(spec.time.end_time) +
                             " s lies before the checkpoint's time " + number_text(checkpoint->time) +
@@ -173,11 +178,11 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
     checkpoint.reset();  // its particles now live in the simulation
     const std::int64_t start_step = sim.step();
 
-    const auto output_every = std::max<std::int64_t>(1, std::llround(spec.time.output_interval / spec.time.dt));
+    const std::int64_t output_every = std::max<std::int64_t>(1, steps_of(spec.time.output_interval, spec.time.dt));
     const std::int64_t audit_every = std::max<std::int64_t>(1, spec.parallel.audit_interval);
     const double snapshot_interval = spec.output.snapshot_interval < 0.0 ? spec.time.output_interval : spec.output.snapshot_interval;
     const std::int64_t snapshot_every =
-        snapshot_interval > 0.0 ? std::max<std::int64_t>(1, std::llround(snapshot_interval / spec.time.dt)) : 0;
+        snapshot_interval > 0.0 ? std::max<std::int64_t>(1, steps_of(snapshot_interval, spec.time.dt)) : 0;
     const std::int64_t checkpoint_every = spec.output.checkpoint_interval;
     const auto csv_mode = restarting ? io::SeriesWriter::Mode::Append : io::SeriesWriter::Mode::Truncate;
     const std::vector<std::string> series_columns{

@@ -104,6 +104,24 @@ double Simulation::max_displacement_squared()
     return both[0];
 }
 
+void Simulation::refuse_runaway(double moved2)
+{
+    // The list is rebuilt once a particle has moved skin/2, so it can only have moved beyond the
+    // skin in a single step: 100 m/s at the reference dt, far beyond any granular flow. Bridged
+    // and touching pairs may have left the cells' reach: stop with the particle named.
+    GlobalId id = std::numeric_limits<GlobalId>::max();
+    for (std::size_t i = 0; i < store_.num_owned(); ++i)
+        if (grid_.minimum_image(store_.x[i] - x_at_build_[i]).squaredNorm() == moved2) id = std::min(id, store_.gid[i]);
+    id = parallel::allreduce(static_cast<unsigned long long>(id), parallel::Op::Min, comm_);
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "step %lld: particle %llu moved %.3g m since the last neighbour-list build, more than neighbor.skin = %.3g m: its speed "
+                  "is far too high for time.dt = %.3g s (gravity, drum.rpm, the initial velocities or forces out of range?)",
+                  static_cast<long long>(step_), static_cast<unsigned long long>(id), std::sqrt(moved2), spec_.neighbor.skin,
+                  dt_);
+    throw io::CaseError(text);
+}
+
 void Simulation::advance()
 {
     timer_.restart();
@@ -118,6 +136,7 @@ void Simulation::advance()
     const bool forced = rebalance_requested_ ||
                         (spec_.parallel.force_rebalance_step >= 0 && step_ == spec_.parallel.force_rebalance_step);
     const double moved2 = max_displacement_squared();  // every step: it also carries the stop flag
+    if (moved2 > spec_.neighbor.skin * spec_.neighbor.skin) refuse_runaway(moved2);
     if (forced || moved2 > half_skin * half_skin) {
         rebalance_requested_ = false;
         imbalance_ = parallel::load_imbalance(store_.num_owned(), comm_);

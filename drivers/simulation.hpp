@@ -157,6 +157,8 @@ private:
     void liquid_events();
     void reconcile_bridges();
     [[nodiscard]] double max_displacement_squared();  // also reduces the stop flag
+    /// Throws CaseError when a particle moved further than the skin since the last build (collective).
+    void refuse_runaway(double moved2);
 
     io::SimulationSpec spec_;
     MPI_Comm comm_;
