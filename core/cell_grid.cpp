@@ -2,21 +2,49 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace wetdem {
 
+namespace {
+
+std::string short_text(double x)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return text;
+}
+
+}  // namespace
+
+std::string CellGrid::problem(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic)
+{
+    if (!(min_cell_size > 0.0 && std::isfinite(min_cell_size))) return "the cell size must be a positive finite number";
+    const char axis[3] = {'x', 'y', 'z'};
+    double cells = 1.0;
+    for (int k = 0; k < 3; ++k) {
+        const double length = hi[k] - lo[k];
+        if (!(length > 0.0 && std::isfinite(length))) return "hi must exceed lo by a finite length in every direction";
+        const double n = std::max(1.0, std::floor(length / min_cell_size));
+        if (periodic[static_cast<std::size_t>(k)] && n < 3.0)
+            return std::string("the periodic direction ") + axis[k] + " is " + short_text(length) +
+                   " m long, less than 3 interaction ranges (3 x " + short_text(min_cell_size) + " m)";
+        cells *= n;
+    }
+    if (cells > k_max_cells)
+        return short_text(cells) + " cells of " + short_text(min_cell_size) + " m, more than " +
+               std::to_string(static_cast<long long>(k_max_cells)) + " (the domain is far larger than its particles need)";
+    return "";
+}
+
 CellGrid::CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic)
     : lo_(lo), hi_(hi), length_(hi - lo), periodic_(periodic), any_periodic_(periodic[0] || periodic[1] || periodic[2])
 {
-    if (!(min_cell_size > 0.0)) throw std::invalid_argument("CellGrid: cell size must be positive");
+    if (const std::string p = problem(lo, hi, min_cell_size, periodic); !p.empty()) throw std::invalid_argument("CellGrid: " + p);
     for (int k = 0; k < 3; ++k) {
-        if (!(hi[k] > lo[k])) throw std::invalid_argument("CellGrid: hi must exceed lo in every direction");
         n_[k] = std::max(1, static_cast<int>(std::floor(length_[k] / min_cell_size)));
-        if (periodic_[k] && n_[k] < 3)
-            throw std::invalid_argument("CellGrid: a periodic direction must be at least 3 interaction ranges long (" +
-                                        std::to_string(length_[k]) + " m < 3 x " + std::to_string(min_cell_size) + " m)");
         h_[k] = length_[k] / n_[k];
     }
 }

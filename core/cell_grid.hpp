@@ -9,6 +9,7 @@
 #include "core/vec3.hpp"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace wetdem {
@@ -19,6 +20,13 @@ public:
     /// Cells of edge >= min_cell_size covering [lo, hi). \pre hi > lo; periodic directions
     /// need at least 3 cells (throws std::invalid_argument otherwise).
     CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic);
+
+    /// At most this many cells (their per-cell arrays stay well below a GB; a larger grid means a
+    /// domain far too large for its particles, e.g. a drum radius of 1e4 m).
+    static constexpr double k_max_cells = 134217728.0;  // 2^27
+    /// Why the grid of these arguments cannot be built, "" when it can (the constructor throws
+    /// std::invalid_argument with it; callers that read user input check first).
+    [[nodiscard]] static std::string problem(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic);
 
     [[nodiscard]] int num_cells() const noexcept { return n_[0] * n_[1] * n_[2]; }
     [[nodiscard]] const std::array<int, 3>& dims() const noexcept { return n_; }

@@ -95,7 +95,7 @@ void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::Partic
     const std::size_t n = particles.size();
     if (n < 2) return;
     const Domain domain = make_domain(spec);
-    const CellGrid grid(domain.lo, domain.hi, 2.0 * max_radius(particles), domain.periodic);
+    const CellGrid grid = make_grid(spec, domain, 2.0 * max_radius(particles));
     std::vector<Vec3> x(n);
     std::vector<int> cell(n);
     std::vector<std::size_t> start(static_cast<std::size_t>(grid.num_cells()) + 1, 0), items(n);
@@ -148,6 +148,16 @@ Domain make_domain(const io::SimulationSpec& spec)
     const double pad = spec.particle.radius;
     const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + pad, spec.drum.radius + pad);
     return {-half, half, {{false, false, false}}};
+}
+
+CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size)
+{
+    const std::string problem = CellGrid::problem(domain.lo, domain.hi, cell_size, domain.periodic);
+    if (!problem.empty())
+        throw io::CaseError(std::string("the ") + (spec.scenario == io::Scenario::Box ? "box (box.lo, box.hi, box.periodic)" : "drum (drum.radius, drum.width)") +
+                            " cannot be cut into the cells of the neighbour search (the particle radii, neighbor.skin and the "
+                            "bridge reach decide their size): " + problem);
+    return CellGrid(domain.lo, domain.hi, cell_size, domain.periodic);
 }
 
 std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec)

@@ -18,6 +18,11 @@ struct Domain {
 /// Bounding box of the drum (padded by a particle radius) or the box.
 [[nodiscard]] Domain make_domain(const io::SimulationSpec& spec);
 
+/// The cell grid of `domain` with cells of edge >= cell_size; a grid that cannot be built (a
+/// periodic box too short, a domain of more than CellGrid::k_max_cells cells) is a CaseError
+/// naming the keys that decide it.
+[[nodiscard]] CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size);
+
 /// Drum: shell, end plate y-, end plate y+. Box: plane walls of the non-periodic directions.
 [[nodiscard]] std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec);
 

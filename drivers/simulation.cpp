@@ -89,7 +89,7 @@ void Simulation::set_up_grid(double r_max)
     const double bridge_reach =
         liquid_ ? physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)))
                 : 0.0;
-    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_ + bridge_reach, domain.periodic);
+    grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach);
 }
 
 double Simulation::max_displacement_squared()
@@ -506,13 +506,22 @@ void Simulation::restore(const io::CheckpointState& state)
         const auto it = std::lower_bound(in.gid.begin(), in.gid.end(), id);
         return it != in.gid.end() && *it == id ? static_cast<long>(it - in.gid.begin()) : -1;
     };
+    std::string missing;  // a contact naming a particle the checkpoint does not hold (an edited file)
     for (const auto& buf : received)
         for (std::size_t at = 0; at + sizeof(Entry) <= buf.size(); at += sizeof(Entry)) {
             Entry entry;
             std::memcpy(static_cast<void*>(&entry), buf.data() + at, sizeof(Entry));
             for (const GlobalId end : {entry.first.first, entry.first.second})
                 if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(entry);
+                else if (holder(end) == me && missing.empty())
+                    missing = "the checkpoint's contact of particles " + std::to_string(entry.first.first) + " and " +
+                              std::to_string(entry.first.second) + " names particle " + std::to_string(end) +
+                              ", which it does not hold";
         }
+    if (const int finder = parallel::allreduce(missing.empty() ? n_ranks : me, parallel::Op::Min, comm_); finder < n_ranks) {
+        parallel::broadcast(missing, finder, comm_);
+        throw io::CaseError(missing);
+    }
 
     // 4. every particle to the owner of its cell, carrying force, torque, its current position
     //    and its contacts; then the second half of a rebuild
