@@ -301,6 +301,23 @@ add_test(NAME fuzz_inputs
                  --mpiexec ${MPIEXEC_EXECUTABLE} --out ${CMAKE_BINARY_DIR}/fuzz_inputs)
 set_tests_properties(fuzz_inputs PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 1800 PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "fuzz_inputs.py: OK: ")
+# The classes of bug the fuzzing found, one targeted entry each (tests/cli/expect_error.sh).
+set(_fuzz_case ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/base_case.toml --set init.csv_file=base_particles.csv)
+set(_fuzz_out ${CMAKE_BINARY_DIR}/fuzz_errors)
+function(_fuzz_error_test name expected)
+  add_test(NAME fuzz_error_${name}
+           COMMAND ${_cli_dir}/expect_error.sh "${expected}" -- ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe
+                   $<TARGET_FILE:wetdem> ${ARGN} --out ${_fuzz_out}/${name})
+  set_tests_properties(fuzz_error_${name} PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 120 PROCESSORS 2
+                       PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+endfunction()
+# a particle flung beyond the skin in one step (gravity 1.8e19: case:108; a CSV vy of -9.2e18: case:134)
+_fuzz_error_test(runaway_gravity "more than neighbor.skin" ${_fuzz_case} --set "gravity=[1e19,0,-9.81]")
+_fuzz_error_test(runaway_velocity "more than neighbor.skin" ${_fuzz_case} --set init.speed=1e12 --set init.source=lattice)
+# a drum of 1e4 m: more cells than an int counts (the grid's size overflowed)
+_fuzz_error_test(grid_too_large "cannot be cut into the cells" ${_fuzz_case} --set drum.radius=1e4)
+# an end time of more steps than a 64-bit count holds (llround overflowed)
+_fuzz_error_test(end_time_steps "more than a run can count" ${_fuzz_case} --end-time 1e300)
 # ==============================================================================================
 # END issue #13 point 6
 # ==============================================================================================

@@ -12,6 +12,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -256,6 +257,64 @@ TEST_CASE("Bad files given as checkpoints are refused on every rank with one cle
     // every message is one line
     for (const std::string& path : {truncated, foreign, text, version, damaged, missing})
         CHECK(message_of(path).find('\n') == std::string::npos);
+}
+
+TEST_CASE("Checkpoints with self-consistent checksums but values that make no sense are refused, the culprit named",
+          "[io][mpi]")
+{
+    // write_checkpoint() checksums whatever state it is given: each edit below passes the checksums
+    // and only the checks of the values can refuse it (the classes found by tests/fuzz/fuzz_inputs.py)
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const int rank = parallel::rank(comm);
+    const auto dir = test::TempDir::shared(comm);
+    auto spec = testing::sheared_box_spec(true);
+    spec.case_text = "# a case\n";
+    drivers::Simulation sim(spec, testing::sheared_particles(spec), comm);
+    for (int k = 0; k < 20; ++k) sim.advance();
+    const io::CheckpointState good = with_case(sim.checkpoint_state(), spec);
+    const bool has_contacts = parallel::allreduce(static_cast<long>(good.contacts.size()), parallel::Op::Sum, comm) > 0;
+    REQUIRE(has_contacts);
+    const int edit_rank = parallel::allreduce(good.particles.size() >= 2 ? rank : parallel::size(comm), parallel::Op::Min, comm);
+    const int contact_rank = parallel::allreduce(good.contacts.empty() ? parallel::size(comm) : rank, parallel::Op::Min, comm);
+
+    auto message_after = [&](const std::string& name, auto&& edit) {
+        io::CheckpointState s = good;
+        edit(s);
+        const std::string path = dir.file(name + ".h5");
+        io::write_checkpoint(path, s, comm);
+        try {
+            (void)io::read_checkpoint(path, comm);
+        } catch (const io::CaseError& e) {
+            return std::string(e.what());
+        }
+        return std::string("(accepted)");
+    };
+    const std::string first_id = std::to_string(parallel::allreduce(
+        rank == edit_rank ? static_cast<unsigned long long>(good.particles.gid[0]) : 0ULL, parallel::Op::Max, comm));
+    CHECK_THAT(message_after("nan_velocity", [&](io::CheckpointState& s) {
+                   if (rank == edit_rank) s.particles.v[0][1] = std::nan("");
+               }),
+               Contains("particle " + first_id + " ") && Contains("non-finite position, velocity"));
+    CHECK_THAT(message_after("negative_film", [&](io::CheckpointState& s) {
+                   if (rank == edit_rank) s.particles.film[0] = -1e-12;
+               }),
+               Contains("particle " + first_id + " ") && Contains("invalid radius, mass, inertia or film"));
+    CHECK_THAT(message_after("duplicate_id", [&](io::CheckpointState& s) {
+                   if (rank == edit_rank) s.particles.gid[1] = s.particles.gid[0];
+               }),
+               Contains("particle ids are not strictly ascending"));
+    CHECK_THAT(message_after("repeated_contact", [&](io::CheckpointState& s) {
+                   if (rank == contact_rank) s.contacts.push_back(s.contacts.front());
+               }),
+               Contains("not in ascending order"));
+    CHECK_THAT(message_after("negative_share", [&](io::CheckpointState& s) {
+                   if (rank == contact_rank) s.contacts.front().history.share_first = -1.0;
+               }),
+               Contains("bridge share that is negative or not finite"));
+    CHECK_THAT(message_after("negative_step", [](io::CheckpointState& s) { s.step = -3; }), Contains("'step' is negative"));
+    CHECK_THAT(message_after("nan_liquid", [](io::CheckpointState& s) { s.liquid_initial = std::nan(""); }),
+               Contains("'liquid_initial'"));
+    CHECK_THAT(message_after("unchanged", [](io::CheckpointState&) {}), Contains("(accepted)"));
 }
 
 TEST_CASE("The checkpoint series keeps the newest two and never a half-written file", "[io][mpi]")
