@@ -89,7 +89,7 @@ void Simulation::set_up_grid(double r_max)
     const double bridge_reach =
         liquid_ ? physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)))
                 : 0.0;
-    grid_ = CellGrid(domain.lo, domain.hi, 2.0 * r_max + margin_ + bridge_reach, domain.periodic);
+    grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach);
 }
 
 double Simulation::max_displacement_squared()
@@ -102,6 +102,24 @@ double Simulation::max_displacement_squared()
     parallel::check_mpi(MPI_Allreduce(MPI_IN_PLACE, both, 2, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce");
     stop_signal_ = static_cast<int>(both[1]);
     return both[0];
+}
+
+void Simulation::refuse_runaway(double moved2)
+{
+    // The list is rebuilt once a particle has moved skin/2, so it can only have moved beyond the
+    // skin in a single step: 100 m/s at the reference dt, far beyond any granular flow. Bridged
+    // and touching pairs may have left the cells' reach: stop with the particle named.
+    GlobalId id = std::numeric_limits<GlobalId>::max();
+    for (std::size_t i = 0; i < store_.num_owned(); ++i)
+        if (grid_.minimum_image(store_.x[i] - x_at_build_[i]).squaredNorm() == moved2) id = std::min(id, store_.gid[i]);
+    id = parallel::allreduce(static_cast<unsigned long long>(id), parallel::Op::Min, comm_);
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "step %lld: particle %llu moved %.3g m since the last neighbour-list build, more than neighbor.skin = %.3g m: its speed "
+                  "is far too high for time.dt = %.3g s (gravity, drum.rpm, the initial velocities or forces out of range?)",
+                  static_cast<long long>(step_), static_cast<unsigned long long>(id), std::sqrt(moved2), spec_.neighbor.skin,
+                  dt_);
+    throw io::CaseError(text);
 }
 
 void Simulation::advance()
@@ -118,6 +136,7 @@ void Simulation::advance()
     const bool forced = rebalance_requested_ ||
                         (spec_.parallel.force_rebalance_step >= 0 && step_ == spec_.parallel.force_rebalance_step);
     const double moved2 = max_displacement_squared();  // every step: it also carries the stop flag
+    if (moved2 > spec_.neighbor.skin * spec_.neighbor.skin) refuse_runaway(moved2);
     if (forced || moved2 > half_skin * half_skin) {
         rebalance_requested_ = false;
         imbalance_ = parallel::load_imbalance(store_.num_owned(), comm_);
@@ -487,13 +506,22 @@ void Simulation::restore(const io::CheckpointState& state)
         const auto it = std::lower_bound(in.gid.begin(), in.gid.end(), id);
         return it != in.gid.end() && *it == id ? static_cast<long>(it - in.gid.begin()) : -1;
     };
+    std::string missing;  // a contact naming a particle the checkpoint does not hold (an edited file)
     for (const auto& buf : received)
         for (std::size_t at = 0; at + sizeof(Entry) <= buf.size(); at += sizeof(Entry)) {
             Entry entry;
             std::memcpy(static_cast<void*>(&entry), buf.data() + at, sizeof(Entry));
             for (const GlobalId end : {entry.first.first, entry.first.second})
                 if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(entry);
+                else if (holder(end) == me && missing.empty())
+                    missing = "the checkpoint's contact of particles " + std::to_string(entry.first.first) + " and " +
+                              std::to_string(entry.first.second) + " names particle " + std::to_string(end) +
+                              ", which it does not hold";
         }
+    if (const int finder = parallel::allreduce(missing.empty() ? n_ranks : me, parallel::Op::Min, comm_); finder < n_ranks) {
+        parallel::broadcast(missing, finder, comm_);
+        throw io::CaseError(missing);
+    }
 
     // 4. every particle to the owner of its cell, carrying force, torque, its current position
     //    and its contacts; then the second half of a rebuild
