@@ -344,7 +344,12 @@ int simulate(const io::CommandLine& cl, MPI_Comm comm)
                     parallel::size(comm), wall_seconds, pss, cl.out_dir.c_str());
     if (cl.profile) {
         print_profile(sim, wall_seconds);
+        const RunCounts moved = sim.total_migrations();
         if (rank == 0) {
+            std::printf("  migrations:  %lld particles changed rank in the run, restarts included (%lld by re-balancing; "
+                        "%lld re-balances this time)\n",
+                        static_cast<long long>(moved.migrations), static_cast<long long>(moved.rebalance_migrations),
+                        static_cast<long long>(sim.rebalances()));
             std::printf("  snapshots:   %d written, %.3f s in all, %.4f s and %.3f MB each (last)\n", cost.snapshots,
                         cost.snapshot_seconds, cost.snapshots ? cost.snapshot_seconds / cost.snapshots : 0.0,
                         static_cast<double>(cost.snapshot_bytes) / 1e6);

@@ -16,6 +16,8 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const MPI_Comm comm = sim.comm();
     const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
     const physics::LiquidTally liquid = sim.total_liquid();
+    const RunCounts moved = sim.total_migrations();
+    const parallel::ParticleCensus census_now = sim.current_census();
     const double g = spec.gravity.norm();
     const double omega = 2.0 * k_pi * spec.drum.rpm / 60.0;
     const double sigma_cos_theta = spec.liquid.surface_tension * std::cos(spec.liquid.contact_angle_deg * k_pi / 180.0);
@@ -46,6 +48,16 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"contacts", sim.total_contacts()},
         {"rebuilds", sim.rebuilds()},
         {"rebalances", sim.rebalances()},
+        // particles that changed owner rank (restarts included), and by re-balancing
+        {"migrations", moved.migrations},
+        {"rebalance_migrations", moved.rebalance_migrations},
+        // evidence that no particle was lost or duplicated: audits passed (restarts included),
+        // count and id checksum (parallel/audit.hpp) at the run's start and now
+        {"audits_passed", sim.audits_passed()},
+        {"particles_initial", sim.initial_census().count},
+        {"particles_final", census_now.count},
+        {"id_checksum_initial", sim.initial_census().id_checksum},
+        {"id_checksum_final", census_now.id_checksum},
         {"imbalance", f.imbalance},
         {"halo_bytes_per_step", halo_bytes},
         {"wall_angle_deg", sim.wall_angle() * 180.0 / k_pi},

@@ -197,7 +197,9 @@ void Simulation::rebuild(bool repartition)
         }
     };
     store_.clear_ghosts();
-    migrations_ += static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    const auto sent = static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    migrations_ += sent;
+    if (repartition) rebalance_migrations_ += sent;
     arrange_after_migration();
 }
 
@@ -263,9 +265,19 @@ std::optional<std::string> Simulation::audit()
             result = text;
         }
     }
+    if (!result) ++audits_passed_;
     timer_.mark(Phase::Audit);
     return result;
 }
+
+RunCounts Simulation::total_migrations() const
+{
+    std::vector<std::int64_t> sums{migrations_, rebalance_migrations_};
+    parallel::allreduce(sums, parallel::Op::Sum, comm_);
+    return {migrations_before_.migrations + sums[0], migrations_before_.rebalance_migrations + sums[1]};
+}
+
+parallel::ParticleCensus Simulation::current_census() const { return parallel::take_census(store_, comm_); }
 
 double Simulation::liquid_drift(const physics::LiquidTally& now) const noexcept
 {
@@ -525,14 +537,19 @@ void Simulation::restore(const io::CheckpointState& state)
         }
     };
     ++rebuilds_;
-    migrations_ += static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    parallel::migrate(store_, dest, comm_, pack, unpack);  // from reader slabs: not counted as migrations
     arrange_after_migration();  // x_at_build_ = the build positions
     for (std::size_t i = 0; i < store_.num_owned(); ++i) store_.x[i] = now_at.at(store_.gid[i]);
     halo_.update(store_);
 
     step_ = state.step;
     liquid_initial_ = state.liquid_initial;
-    census_ = parallel::take_census(store_, comm_);
+    migrations_before_ = {state.migrations, state.rebalance_migrations};
+    audits_passed_ = state.audits_passed;
+    // the audits compare with the particles the whole run started with (a file without them:
+    // with those it holds)
+    census_ = state.initial_particles > 0 ? parallel::ParticleCensus{state.initial_particles, state.initial_id_checksum}
+                                          : parallel::take_census(store_, comm_);
 }
 
 io::CheckpointState Simulation::checkpoint_state() const
@@ -547,6 +564,12 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.case_text = spec_.case_text;
     out.case_dir = spec_.case_dir;
     out.walls = static_cast<int>(walls_.size());
+    const RunCounts moved = total_migrations();
+    out.migrations = moved.migrations;
+    out.rebalance_migrations = moved.rebalance_migrations;
+    out.audits_passed = audits_passed_;
+    out.initial_particles = census_.count;
+    out.initial_id_checksum = census_.id_checksum;
     const std::size_t n = store_.num_owned();
     io::CheckpointParticles& p = out.particles;
     p.resize(n);

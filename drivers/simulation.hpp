@@ -43,6 +43,12 @@ struct PairKeyHash {
     std::size_t operator()(const PairKey& k) const noexcept;
 };
 
+/// Particles that changed owner rank over a run (drivers::Simulation::total_migrations).
+struct RunCounts {
+    std::int64_t migrations = 0;            ///< all of them
+    std::int64_t rebalance_migrations = 0;  ///< sent by re-partitioning rebuilds
+};
+
 class Simulation {
 public:
     /// Builds the run from its case: every rank creates all initial particles and keeps those of
@@ -90,8 +96,21 @@ public:
     [[nodiscard]] double imbalance() const noexcept { return imbalance_; }
     [[nodiscard]] std::int64_t rebuilds() const noexcept { return rebuilds_; }
     [[nodiscard]] std::int64_t rebalances() const noexcept { return rebalances_; }
-    /// Particles this rank has sent to other ranks so far.
+    /// Particles this rank has sent to other ranks since this Simulation was made (the
+    /// redistribution of a checkpoint's slabs at a restart is not counted: a slab is no owner).
     [[nodiscard]] std::int64_t migrations() const noexcept { return migrations_; }
+    /// Of those, the ones sent by rebuilds that re-partitioned (re-balancing).
+    [[nodiscard]] std::int64_t rebalance_migrations() const noexcept { return rebalance_migrations_; }
+    /// Run totals over all ranks, restarts included (the checkpoint carries the earlier part):
+    /// particles that changed owner rank, and how many of them by re-balancing. Collective.
+    [[nodiscard]] RunCounts total_migrations() const;
+    /// Audits passed so far in the whole run, restarts included.
+    [[nodiscard]] std::int64_t audits_passed() const noexcept { return audits_passed_; }
+    /// Count and id checksum of the particles at the start of the whole run (a restart takes
+    /// them from the checkpoint, so a particle lost across it still fails the audit).
+    [[nodiscard]] const parallel::ParticleCensus& initial_census() const noexcept { return census_; }
+    /// The same of the particles now. Collective.
+    [[nodiscard]] parallel::ParticleCensus current_census() const;
     [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
     /// Drum rotation angle since it started to turn, rad (0 for a box).
     [[nodiscard]] double wall_angle() const noexcept;
@@ -135,8 +154,9 @@ public:
 
     /// What a checkpoint holds of this rank: owned particles (with force, torque and positions
     /// at the last list build), every contact that is touching or bridged whose lower-gid
-    /// particle is owned (each once over the ranks), step, initial liquid, drum angle and speed.
-    /// The case fields are left to the caller.
+    /// particle is owned (each once over the ranks), step, initial liquid, drum angle and speed,
+    /// the run's migration and audit counts and its initial census. The case fields are left to
+    /// the caller. Collective (the migration totals).
     [[nodiscard]] io::CheckpointState checkpoint_state() const;
 
     /// Snapshot rows of the owned particles (liquid: liquid_per_particle(); the flow fields are
@@ -188,7 +208,9 @@ private:
     bool rebalance_requested_ = false;
     const volatile std::sig_atomic_t* stop_flag_ = nullptr;
     int stop_signal_ = 0;
-    std::int64_t rebuilds_ = 0, rebalances_ = 0, migrations_ = 0;
+    std::int64_t rebuilds_ = 0, rebalances_ = 0, migrations_ = 0, rebalance_migrations_ = 0;
+    RunCounts migrations_before_;  // of the run before the checkpoint this one resumed
+    std::int64_t audits_passed_ = 0;
 };
 
 }  // namespace wetdem::drivers

@@ -335,6 +335,11 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "walls", static_cast<std::int64_t>(walls), status);
     h5::write_attribute(root, "random_state", std::string(k_random_state), status);
     h5::write_attribute(root, "units", std::string(k_units), status);
+    h5::write_attribute(root, "migrations", state.migrations, status);
+    h5::write_attribute(root, "rebalance_migrations", state.rebalance_migrations, status);
+    h5::write_attribute(root, "audits_passed", state.audits_passed, status);
+    h5::write_attribute(root, "initial_particles", state.initial_particles, status);
+    h5::write_attribute(root, "initial_id_checksum", state.initial_id_checksum, status);
     {
         h5::Handle g = h5::create_group(root, "particles", status);
         std::vector<std::uint64_t> ids(p.size());
@@ -429,6 +434,11 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     state.run_commits = split_lines(h5::read_string_attribute(root, "run_commits").value_or(""));  // optional
     state.total_particles = h5::read_uint_attribute(root, "particles").value_or(0);
     state.total_contacts = h5::read_uint_attribute(root, "contacts").value_or(0);
+    state.migrations = h5::read_int_attribute(root, "migrations").value_or(0);  // these five: optional
+    state.rebalance_migrations = h5::read_int_attribute(root, "rebalance_migrations").value_or(0);
+    state.audits_passed = h5::read_int_attribute(root, "audits_passed").value_or(0);
+    state.initial_particles = h5::read_int_attribute(root, "initial_particles").value_or(0);
+    state.initial_id_checksum = h5::read_uint_attribute(root, "initial_id_checksum").value_or(0);
 
     const RowBlock pb = h5::even_rows(state.total_particles, comm);
     const RowBlock cb = h5::even_rows(state.total_contacts, comm);

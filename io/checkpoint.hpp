@@ -10,7 +10,9 @@
 //      time.end_time=T for an --end-time T),
 //      particles, contacts (counts), ranks (that wrote it), walls (W, of the case),
 //      random_state, units, wetdem_version, git_commit (of the binary that wrote it),
-//      run_commits (every binary that advanced the run, one commit a line, oldest first)
+//      run_commits (every binary that advanced the run, one commit a line, oldest first),
+//      migrations, rebalance_migrations, audits_passed (run counters so far), initial_particles,
+//      initial_id_checksum (census at the run's start); these five are optional (older files)
 //   /particles/id (N) uint64 ascending, position velocity angular_velocity force torque
 //      x_at_build (N, 3), radius mass inertia film (N)
 //   /particles/wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first,
@@ -84,6 +86,13 @@ struct CheckpointState {
     std::int64_t map_samples = 0;
     /// (time, angle of repose) of the series rows so far, flattened; the same convention (rank 0).
     std::vector<double> angle_series;
+    /// Run counters so far, the same on every rank: particles that changed owner rank, those of
+    /// them moved by re-balancing, audits passed (0 when a file written before them lacks them).
+    std::int64_t migrations = 0, rebalance_migrations = 0, audits_passed = 0;
+    /// Count and id checksum of the particles at the start of the whole run (parallel/audit.hpp);
+    /// a restart audits against them. initial_particles = 0: absent (an older file).
+    std::int64_t initial_particles = 0;
+    std::uint64_t initial_id_checksum = 0;
     // filled by read_checkpoint
     std::uint64_t total_particles = 0, total_contacts = 0;
     std::int64_t written_by_ranks = 0;
