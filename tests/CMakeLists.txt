@@ -287,3 +287,21 @@ set_tests_properties(validation_report PROPERTIES TIMEOUT 1500 PASS_REGULAR_EXPR
 # ==============================================================================================
 # END issue #12
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #13 point 8: the soak's smoke run (benchmarks/soak --quick)
+# ==============================================================================================
+# The wet sheared periodic box of benchmarks/cases/soak_box.toml on 4 ranks with re-balancing,
+# through 2 checkpoint restarts, until 10^4 particles have changed rank: none lost or duplicated
+# (audits, count and id checksum, final.csv ids), liquid drift < 1e-12, bridges (about 20 s idle,
+# a minute on a loaded 2-core machine). The full soak (10^6 migrations) is not in CI.
+#   ctest --test-dir build -R soak_quick --output-on-failure
+add_test(NAME soak_quick
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../benchmarks/soak --quick
+                 --wetdem $<TARGET_FILE:wetdem> --out ${CMAKE_BINARY_DIR}/soak_quick)
+set_tests_properties(soak_quick PROPERTIES
+                     ENVIRONMENT "MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_MCA_btl_vader_single_copy_mechanism=none"
+                     TIMEOUT 600 PROCESSORS 2 PASS_REGULAR_EXPRESSION "soak: passed")
+# ==============================================================================================
+# END issue #13 point 8
+# ==============================================================================================
