@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace wetdem;
 using Catch::Matchers::Contains;
 
@@ -79,23 +81,11 @@ void move_across_boundary(drivers::Simulation& sim, GlobalId id, const Vec3& fro
 io::CheckpointState without_particle(io::CheckpointState state, GlobalId id)
 {
     io::CheckpointParticles& p = state.particles;
-    io::CheckpointParticles kept;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.gid[i] == id) continue;
-        kept.gid.push_back(p.gid[i]);
-        kept.x.push_back(p.x[i]);
-        kept.v.push_back(p.v[i]);
-        kept.omega.push_back(p.omega[i]);
-        kept.force.push_back(p.force[i]);
-        kept.torque.push_back(p.torque[i]);
-        kept.x_at_build.push_back(p.x_at_build[i]);
-        kept.radius.push_back(p.radius[i]);
-        kept.mass.push_back(p.mass[i]);
-        kept.inertia.push_back(p.inertia[i]);
-        kept.film.push_back(p.film[i]);
-        kept.wall_history.push_back(p.wall_history[i]);
-    }
-    state.particles = kept;
+    const auto at = std::find(p.gid.begin(), p.gid.end(), id) - p.gid.begin();
+    if (at == static_cast<std::ptrdiff_t>(p.size())) return state;
+    auto drop = [at](auto& column) { column.erase(column.begin() + at); };
+    drop(p.gid), drop(p.x), drop(p.v), drop(p.omega), drop(p.force), drop(p.torque), drop(p.x_at_build);
+    drop(p.radius), drop(p.mass), drop(p.inertia), drop(p.film), drop(p.wall_history);
     return state;
 }
 
