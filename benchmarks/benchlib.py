@@ -8,7 +8,8 @@
                                             (id,x,y,z,vx,vy,vz,wx,wy,wz,radius); prints the count
     benchlib.py summary JSON             -> "particle_steps_per_second particles" of a wetdem run
     benchlib.py detail JSON              -> "key=value ..." of a wetdem run (contacts, imbalance,
-                                            halo bytes, and for a wet run bridges and liquid drift)
+                                            halo bytes, and for a wet run bridges and liquid drift;
+                                            audit=S%/N: the audits' share of the run at every N steps)
     benchlib.py merge MAIN.tsv NEW.tsv [--drop CODE]...
                                          -> replace MAIN's rows of the codes in NEW (and of every
                                             --drop CODE) by NEW's rows
@@ -172,6 +173,10 @@ def cmd_detail(args):
         if isinstance(v, bool) or v is None:
             continue
         out.append("%s=%s" % (k, ("%d" % v) if isinstance(v, int) else ("%.3g" % v)))
+    # the audits' share of the run at its interval (issue #13: target < 1 %)
+    audit, wall = s.get("audit_seconds"), s.get("wall_seconds")
+    if isinstance(audit, (int, float)) and isinstance(wall, (int, float)) and wall > 0:
+        out.append("audit=%.3g%%/%s" % (100.0 * audit / wall, s.get("audit_interval", "?")))
     print(" ".join(out))
 
 

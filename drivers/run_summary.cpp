@@ -18,6 +18,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const physics::LiquidTally liquid = sim.total_liquid();
     const RunCounts moved = sim.total_migrations();
     const parallel::ParticleCensus census_now = sim.current_census();
+    const double audit_seconds = parallel::allreduce(sim.timer().seconds(Phase::Audit), parallel::Op::Max, comm);
     const double g = spec.gravity.norm();
     const double omega = 2.0 * k_pi * spec.drum.rpm / 60.0;
     const double sigma_cos_theta = spec.liquid.surface_tension * std::cos(spec.liquid.contact_angle_deg * k_pi / 180.0);
@@ -58,6 +59,9 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"particles_final", census_now.count},
         {"id_checksum_initial", sim.initial_census().id_checksum},
         {"id_checksum_final", census_now.id_checksum},
+        // the audits' cost (wall seconds, the maximum over ranks; benchmarks/run reports its share)
+        {"audit_interval", spec.parallel.audit_interval},
+        {"audit_seconds", audit_seconds},
         {"imbalance", f.imbalance},
         {"halo_bytes_per_step", halo_bytes},
         {"wall_angle_deg", sim.wall_angle() * 180.0 / k_pi},

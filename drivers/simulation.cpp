@@ -136,9 +136,10 @@ void Simulation::advance()
     const bool forced = rebalance_requested_ ||
                         (spec_.parallel.force_rebalance_step >= 0 && step_ == spec_.parallel.force_rebalance_step);
     const double moved2 = max_displacement_squared();  // every step: it also carries the stop flag
-    if (moved2 > spec_.neighbor.skin * spec_.neighbor.skin) refuse_runaway(moved2);
-    if (forced || moved2 > half_skin * half_skin) {
+    if (!rebuild_requested_ && moved2 > spec_.neighbor.skin * spec_.neighbor.skin) refuse_runaway(moved2);
+    if (forced || rebuild_requested_ || moved2 > half_skin * half_skin) {
         rebalance_requested_ = false;
+        rebuild_requested_ = false;
         imbalance_ = parallel::load_imbalance(store_.num_owned(), comm_);
         rebuild(forced || imbalance_ > spec_.parallel.rebalance_threshold);
         timer_.mark(Phase::Rebuild);

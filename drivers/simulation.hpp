@@ -76,6 +76,10 @@ public:
 
     /// Re-partitions the domain at the next step, whatever the imbalance (tests, benchmarks).
     void request_rebalance() noexcept { rebalance_requested_ = true; }
+    /// Rebuilds the lists (without re-partitioning) at the next step, for particles moved by
+    /// hand between steps: that step does not refuse them as having moved beyond the skin.
+    /// Call it on every rank (the rebuild is collective).
+    void request_rebuild() noexcept { rebuild_requested_ = true; }
 
     /// Count, id checksum and finiteness checks; in a wet run also films and bridge shares >= 0
     /// and both copies of every cross-rank bridge bit-equal (parallel::audit_bridges), then the
@@ -208,6 +212,7 @@ private:
     PhaseTimer timer_;
     double imbalance_ = 1.0;
     bool rebalance_requested_ = false;
+    bool rebuild_requested_ = false;
     const volatile std::sig_atomic_t* stop_flag_ = nullptr;
     int stop_signal_ = 0;
     std::int64_t rebuilds_ = 0, rebalances_ = 0, migrations_ = 0, rebalance_migrations_ = 0;

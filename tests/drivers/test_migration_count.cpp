@@ -104,7 +104,8 @@ TEST_CASE("A particle moved by hand across a rank boundary counts as exactly one
 
     const std::vector<int> before = owners(sim, beads.size());
     move_across_boundary(sim, 7, beads[6].x);
-    sim.advance();  // moved far more than skin / 2: a rebuild, and particle 7 migrates
+    sim.request_rebuild();  // moved by hand, far more than the skin
+    sim.advance();          // the rebuild: particle 7 migrates
     const drivers::RunCounts moved = sim.total_migrations();
     CHECK(moved.migrations == (n_ranks > 1 ? 1 : 0));
     CHECK(moved.rebalance_migrations == 0);
