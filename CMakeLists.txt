@@ -43,9 +43,12 @@ target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-cont
                        -fno-trapping-math
                        $<$<BOOL:${WETDEM_NATIVE}>:-march=native> $<$<BOOL:${WETDEM_AVX2}>:-mavx2>)
 target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# -fno-sanitize-recover=all: the first UBSan report aborts the process (by default UBSan prints
+# "runtime error:" and carries on), so any report fails the test that triggered it (scripts/sanitize).
 if(WETDEM_SANITIZE)
-  target_compile_options(wetdem_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(wetdem_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_options(wetdem_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer)
+  target_link_options(wetdem_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 # One library per layer; the link graph enforces the direction core <- physics, core <- parallel <- io.
