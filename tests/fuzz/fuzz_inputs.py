@@ -26,6 +26,7 @@ end time and dt more than 40 steps apart (e.g. dt = 1e-300, a deleted end_time),
 the mutated case is passed (so the time keys are still read and checked by wetdem).
 """
 import argparse
+import concurrent.futures
 import json
 import math
 import os
@@ -306,6 +307,8 @@ def main():
     p.add_argument("--checkpoints", type=int, default=100, help="mutations of the checkpoint")
     p.add_argument("--np", type=int, default=2)
     p.add_argument("--timeout", type=float, default=10.0, help="seconds per run")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="mutations run at once (each on --np ranks; their order in the log then varies)")
     p.add_argument("--only", help="one mutation: case:N, checkpoint:N or regression:N")
     p.add_argument("--ops", help="JSON operations to apply (with --target)")
     p.add_argument("--target", choices=["toml", "csv", "checkpoint"])
@@ -341,12 +344,17 @@ def main():
 
     print("fuzz_inputs.py: seed %d, %d mutations on %d ranks, timeout %g s; reproduce one with: %s --only KIND:N"
           % (a.seed, len(jobs), a.np, a.timeout, " ".join(me)), flush=True)
-    for label, target, ops in jobs:
+    def run_one(job):
+        label, target, ops = job
         reproduce = " ".join(me + ["--only", label]) if label != "given" else ""
         if target == "checkpoint":
             f.run_checkpoint(label, ops, reproduce)
         else:
             f.run_case(label, target, ops, reproduce)
+
+    # each mutation has its own directory: they may run side by side
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        list(pool.map(run_one, jobs))  # re-raises a driver error of any mutation
 
     total = time.monotonic() - t0
     results = [r for r in f.results if not r[0].startswith("base")]
