@@ -1,6 +1,7 @@
 #include "physics/cross_section_maps.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -21,6 +22,22 @@ double derivative(const std::vector<double>& u, const std::vector<char>& valid, 
     if (ahead) return (value(ix + dx, iz + dz) - value(ix, iz)) / c.bin;
     if (behind) return (value(ix, iz) - value(ix - dx, iz - dz)) / c.bin;
     return k_nan;
+}
+
+/// sum += value / quantum as a fixed-point integer (what keeps the sums independent of the order
+/// of the particles), saturating at the int64 range instead of overflowing, which is undefined:
+/// only absurd values reach it (a speed of 1e97 m/s from an edited input, which the runaway
+/// check of the next step refuses). NaN adds nothing (the audit refuses it).
+void add_fixed(std::int64_t& sum, double value, double quantum)
+{
+    constexpr double limit = 9.2e18;  // just below 2^63
+    const double q = value / quantum;
+    if (std::isnan(q)) return;
+    const std::int64_t v = q >= limit    ? std::numeric_limits<std::int64_t>::max()
+                           : q <= -limit ? std::numeric_limits<std::int64_t>::min()
+                                         : std::llround(q);
+    if (__builtin_add_overflow(sum, v, &sum))
+        sum = v > 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
 }
 
 }  // namespace
@@ -53,12 +70,12 @@ void MapAccumulator::add(const MapParticle& p)
     if (bin < 0) return;
     const auto b = static_cast<std::size_t>(bin);
     at(Count, b) += 1;
-    at(Volume, b) += std::llround(p.volume / k_volume_quantum);
-    at(Speed, b) += std::llround(p.phi.norm() / k_speed_quantum);
-    at(FlowX, b) += std::llround(p.phi.x() / k_speed_quantum);
-    at(FlowZ, b) += std::llround(p.phi.z() / k_speed_quantum);
-    at(Temperature, b) += std::llround(p.temperature / k_temperature_quantum);
-    at(Liquid, b) += std::llround(p.liquid / k_liquid_quantum);
+    add_fixed(at(Volume, b), p.volume, k_volume_quantum);
+    add_fixed(at(Speed, b), p.phi.norm(), k_speed_quantum);
+    add_fixed(at(FlowX, b), p.phi.x(), k_speed_quantum);
+    add_fixed(at(FlowZ, b), p.phi.z(), k_speed_quantum);
+    add_fixed(at(Temperature, b), p.temperature, k_temperature_quantum);
+    add_fixed(at(Liquid, b), p.liquid, k_liquid_quantum);
     at(Bridges, b) += p.bridges;
 }
 

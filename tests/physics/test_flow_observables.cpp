@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 using namespace wetdem;
 using namespace wetdem::physics;
@@ -178,4 +180,24 @@ TEST_CASE("Binned maps average the particles of each bin over the samples", "[ph
     // so both derivatives are one-sided)
     const std::size_t inner = static_cast<std::size_t>(3) * c.nx + 3;
     CHECK_THAT(m.strain_rate[inner], WithinRel(shear, 1e-5));
+}
+
+TEST_CASE("Map sums saturate instead of overflowing on absurd values, and skip NaN", "[physics]")
+{
+    // fuzz case:28 / case:134: a particle CSV velocity of -3.9e97 m/s reached the maps of t = 0
+    // (the run is refused one step later); the fixed-point sums overflowed (undefined behaviour)
+    const CrossSection c = CrossSection::for_drum(0.01, 0.004, 2.5e-3);
+    MapAccumulator acc(c);
+    MapParticle p;
+    p.x = Vec3(c.x_lo + 0.5 * c.bin, 0.0, c.z_lo + 0.5 * c.bin);
+    p.volume = 1e-9;
+    p.phi = Vec3(-3.9e97, 0.0, 1.0);
+    p.temperature = std::numeric_limits<double>::quiet_NaN();
+    for (int k = 0; k < 3; ++k) acc.add(p);
+    const std::size_t bins = static_cast<std::size_t>(c.num_bins());
+    const auto sum = [&](MapAccumulator::Field f) { return acc.sums()[static_cast<std::size_t>(f) * bins]; };
+    CHECK(sum(MapAccumulator::FlowX) == std::numeric_limits<std::int64_t>::min());
+    CHECK(sum(MapAccumulator::Speed) == std::numeric_limits<std::int64_t>::max());
+    CHECK(sum(MapAccumulator::FlowZ) == 3 * std::llround(1.0 / MapAccumulator::k_speed_quantum));
+    CHECK(sum(MapAccumulator::Temperature) == 0);
 }
