@@ -66,6 +66,10 @@ def run(cmd, timeout, cwd):
     env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
     env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
     env.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+    # mpiexec waits this long (1 s by default) before it kills the other ranks of a run in which
+    # one exited non-zero: most mutations are refused, and that wait was 2/3 of their time (1.5 s
+    # against 0.5 s for a refused case file on 2 ranks). The error line is printed before exit.
+    env.setdefault("OMPI_MCA_odls_base_sigkill_timeout", "0")
     t0 = time.monotonic()
     p = subprocess.Popen(cmd, cwd=cwd, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, start_new_session=True)
