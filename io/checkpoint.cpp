@@ -256,13 +256,11 @@ std::string validate(const std::string& path)
     return "";
 }
 
-bool finite3(const Vec3& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
-
 /// The first bad value of a contact history ("" when it is fine): springs finite, shares finite and >= 0.
 std::string bad_history(const ContactHistory& h)
 {
-    if (!finite3(h.tangential_spring)) return "a non-finite tangential spring";
-    if (!finite3(h.rolling_spring)) return "a non-finite rolling spring";
+    if (!h.tangential_spring.allFinite()) return "a non-finite tangential spring";
+    if (!h.rolling_spring.allFinite()) return "a non-finite rolling spring";
     if (!(std::isfinite(h.share_first) && h.share_first >= 0.0 && std::isfinite(h.share_second) && h.share_second >= 0.0))
         return "a bridge share that is negative or not finite";
     return "";
@@ -281,8 +279,8 @@ void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlo
         else if (!(s.radius[i] > 0.0 && s.mass[i] > 0.0 && s.inertia[i] > 0.0 && std::isfinite(s.radius[i]) &&
                    std::isfinite(s.mass[i]) && std::isfinite(s.inertia[i]) && std::isfinite(s.film[i]) && s.film[i] >= 0.0))
             status.fail(particle(i) + " has an invalid radius, mass, inertia or film");
-        else if (!(finite3(s.x[i]) && finite3(s.v[i]) && finite3(s.omega[i]) && finite3(s.force[i]) && finite3(s.torque[i]) &&
-                   finite3(s.x_at_build[i])))
+        else if (!(s.x[i].allFinite() && s.v[i].allFinite() && s.omega[i].allFinite() && s.force[i].allFinite() &&
+                   s.torque[i].allFinite() && s.x_at_build[i].allFinite()))
             status.fail(particle(i) + " has a non-finite position, velocity, angular velocity, force or torque");
         else
             for (std::size_t w = 0; w < static_cast<std::size_t>(state.walls) && status.ok(); ++w)

@@ -13,16 +13,14 @@ namespace wetdem::parallel {
 
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-
 /// Name of the first non-finite field of particle i, or nullptr.
 const char* bad_field(const ParticleStore& s, std::size_t i)
 {
-    if (!finite(s.x[i])) return "position";
-    if (!finite(s.v[i])) return "velocity";
-    if (!finite(s.omega[i])) return "angular velocity";
-    if (!finite(s.force[i])) return "force";
-    if (!finite(s.torque[i])) return "torque";
+    if (!s.x[i].allFinite()) return "position";
+    if (!s.v[i].allFinite()) return "velocity";
+    if (!s.omega[i].allFinite()) return "angular velocity";
+    if (!s.force[i].allFinite()) return "force";
+    if (!s.torque[i].allFinite()) return "torque";
     if (!std::isfinite(s.film[i])) return "film volume";
     // finite speeds can still overflow the energy (a restart from an edited checkpoint, |w| = 1e308)
     if (!std::isfinite(0.5 * s.mass[i] * s.v[i].squaredNorm() + 0.5 * s.inertia[i] * s.omega[i].squaredNorm()))
