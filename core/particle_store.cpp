@@ -2,14 +2,28 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace wetdem {
 
+namespace {
+
+/// The value of a new slot: zero vectors and numbers, default (empty) histories.
+template <class T>
+T zero_value()
+{
+    if constexpr (std::is_same_v<T, Vec3>) return Vec3::Zero();
+    else return T{};
+}
+
+}  // namespace
+
 void ParticleStore::resize_all(std::size_t n)
 {
-    for_each_field(~FieldSet{0}, [n](auto& vec) { vec.resize(n); });
-    force.resize(n, Vec3::Zero());
-    torque.resize(n, Vec3::Zero());
+    for_each_field(0, [n](const FieldInfo&, auto& vec) {
+        using T = typename std::decay_t<decltype(vec)>::value_type;
+        vec.resize(n, zero_value<T>());
+    });
 }
 
 std::size_t ParticleStore::add_owned(GlobalId id, const Vec3& pos, const Vec3& vel, const Vec3& w,
@@ -26,9 +40,15 @@ std::size_t ParticleStore::add_owned(GlobalId id, const Vec3& pos, const Vec3& v
     mass[i] = m;
     inertia[i] = I;
     film[i] = film_volume;
-    wall_history[i] = WallHistorySet{};
     num_owned_ = i + 1;
     return i;
+}
+
+void ParticleStore::resize_owned(std::size_t n)
+{
+    if (num_ghost() != 0) throw std::logic_error("ParticleStore::resize_owned: ghosts present");
+    resize_all(n);
+    num_owned_ = n;
 }
 
 void ParticleStore::clear_ghosts() { resize_all(num_owned_); }
@@ -46,11 +66,7 @@ void ParticleStore::compact_owned(const std::vector<char>& keep)
     std::size_t k = 0;
     for (std::size_t i = 0; i < num_owned_; ++i) {
         if (!keep[i]) continue;
-        if (k != i) {
-            for_each_field(~FieldSet{0}, [i, k](auto& vec) { vec[k] = vec[i]; });
-            force[k] = force[i];
-            torque[k] = torque[i];
-        }
+        if (k != i) for_each_field(0, [i, k](const FieldInfo&, auto& vec) { vec[k] = vec[i]; });
         ++k;
     }
     num_owned_ = k;
@@ -61,35 +77,24 @@ void ParticleStore::permute_owned(const std::vector<std::size_t>& order)
 {
     if (num_ghost() != 0 || order.size() != num_owned_)
         throw std::logic_error("ParticleStore::permute_owned: bad order or ghosts present");
-    auto apply = [&order](auto& vec) {
+    for_each_field(0, [&order](const FieldInfo&, auto& vec) {
         auto copy = vec;
         for (std::size_t k = 0; k < order.size(); ++k) vec[k] = copy[order[k]];
-    };
-    for_each_field(~FieldSet{0}, apply);
-    apply(force);
-    apply(torque);
-}
-
-std::size_t ParticleStore::bytes_per_particle(FieldSet set)
-{
-    std::size_t bytes = 0;
-    for_each_field(set, [&bytes](auto& vec) { bytes += sizeof(vec[0]); });
-    return bytes;
-}
-
-void ParticleStore::pack(std::size_t i, FieldSet set, std::vector<std::byte>& buf)
-{
-    for_each_field(set, [i, &buf](auto& vec) {
-        const std::size_t at = buf.size();
-        buf.resize(at + sizeof(vec[i]));
-        std::memcpy(buf.data() + at, &vec[i], sizeof(vec[i]));
     });
 }
 
-std::size_t ParticleStore::unpack(std::size_t i, FieldSet set, const std::byte* buf,
-                                  std::size_t offset)
+void ParticleStore::pack(std::size_t i, std::uint32_t policy, std::vector<std::byte>& buf) const
 {
-    for_each_field(set, [i, buf, &offset](auto& vec) {
+    for_each_field(policy, [i, &buf](const FieldInfo&, const auto& vec) {
+        const std::size_t at = buf.size();
+        buf.resize(at + sizeof(vec[i]));
+        std::memcpy(buf.data() + at, static_cast<const void*>(&vec[i]), sizeof(vec[i]));
+    });
+}
+
+std::size_t ParticleStore::unpack(std::size_t i, std::uint32_t policy, const std::byte* buf, std::size_t offset)
+{
+    for_each_field(policy, [i, buf, &offset](const FieldInfo&, auto& vec) {
         std::memcpy(static_cast<void*>(&vec[i]), buf + offset, sizeof(vec[i]));
         offset += sizeof(vec[i]);
     });
@@ -102,7 +107,7 @@ std::size_t ParticleStore::unpack_new_owned(const std::byte* buf, std::size_t of
     const std::size_t i = size();
     resize_all(i + 1);
     num_owned_ = i + 1;
-    return unpack(i, k_migrate_fields, buf, offset);
+    return unpack(i, on_migrate, buf, offset);
 }
 
 }  // namespace wetdem

@@ -96,7 +96,7 @@ double Simulation::max_displacement_squared()
 {
     double d2 = 0.0;
     for (std::size_t i = 0; i < store_.num_owned(); ++i)
-        d2 = std::max(d2, grid_.minimum_image(store_.x[i] - x_at_build_[i]).squaredNorm());
+        d2 = std::max(d2, grid_.minimum_image(store_.x[i] - store_.x_at_build[i]).squaredNorm());
     // the watched stop flag rides along as a second element: one collective per step either way
     double both[2] = {d2, stop_flag_ != nullptr ? static_cast<double>(*stop_flag_) : 0.0};
     parallel::check_mpi(MPI_Allreduce(MPI_IN_PLACE, both, 2, MPI_DOUBLE, MPI_MAX, comm_), "MPI_Allreduce");
@@ -111,7 +111,7 @@ void Simulation::refuse_runaway(double moved2)
     // and touching pairs may have left the cells' reach: stop with the particle named.
     GlobalId id = std::numeric_limits<GlobalId>::max();
     for (std::size_t i = 0; i < store_.num_owned(); ++i)
-        if (grid_.minimum_image(store_.x[i] - x_at_build_[i]).squaredNorm() == moved2) id = std::min(id, store_.gid[i]);
+        if (grid_.minimum_image(store_.x[i] - store_.x_at_build[i]).squaredNorm() == moved2) id = std::min(id, store_.gid[i]);
     id = parallel::allreduce(static_cast<unsigned long long>(id), parallel::Op::Min, comm_);
     char text[320];
     std::snprintf(text, sizeof text,
@@ -267,7 +267,7 @@ void Simulation::arrange_after_migration()
             throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(saved_bridges - listed) +
                                    " liquid bridges left the neighbour list before rupturing");
     }
-    x_at_build_.assign(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()));
+    std::copy(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()), store_.x_at_build.begin());
     physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
 }
 
@@ -481,12 +481,8 @@ void Simulation::restore(const io::CheckpointState& state)
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
 
     // 2. this rank's slab as owned particles at their build positions, with the forces of the last step
-    for (std::size_t i = 0; i < n; ++i) {
-        store_.add_owned(in.gid[i], in.x_at_build[i], in.v[i], in.omega[i], in.radius[i], in.mass[i], in.inertia[i], in.film[i]);
-        store_.wall_history[i] = in.wall_history[i];
-        store_.force[i] = in.force[i];
-        store_.torque[i] = in.torque[i];
-    }
+    store_ = in;
+    std::copy(in.x_at_build.begin(), in.x_at_build.end(), store_.x.begin());
 
     // 3. every contact to the rank(s) whose slab holds one of its particles. The slabs are
     //    consecutive runs of the id order: the first id of each slab locates a particle.
@@ -567,7 +563,7 @@ void Simulation::restore(const io::CheckpointState& state)
     };
     ++rebuilds_;
     parallel::migrate(store_, dest, comm_, pack, unpack);  // from reader slabs: not counted as migrations
-    arrange_after_migration();  // x_at_build_ = the build positions
+    arrange_after_migration();  // x_at_build = the build positions
     for (std::size_t i = 0; i < store_.num_owned(); ++i) store_.x[i] = now_at.at(store_.gid[i]);
     halo_.update(store_);
 
@@ -599,23 +595,8 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.audits_passed = audits_passed_;
     out.initial_particles = census_.count;
     out.initial_id_checksum = census_.id_checksum;
-    const std::size_t n = store_.num_owned();
-    io::CheckpointParticles& p = out.particles;
-    p.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        p.gid[i] = store_.gid[i];
-        p.x[i] = store_.x[i];
-        p.v[i] = store_.v[i];
-        p.omega[i] = store_.omega[i];
-        p.force[i] = store_.force[i];
-        p.torque[i] = store_.torque[i];
-        p.x_at_build[i] = x_at_build_[i];
-        p.radius[i] = store_.radius[i];
-        p.mass[i] = store_.mass[i];
-        p.inertia[i] = store_.inertia[i];
-        p.film[i] = store_.film[i];
-        p.wall_history[i] = store_.wall_history[i];
-    }
+    out.particles = store_;
+    out.particles.clear_ghosts();
     for (std::size_t k = 0; k < list_.num_pairs(); ++k)
         if (pair_history_[k].alive() && !store_.is_ghost(list_.first[k]))
             out.contacts.push_back({store_.gid[list_.first[k]], store_.gid[list_.second[k]], pair_history_[k]});

@@ -204,7 +204,6 @@ private:
     physics::LiquidStep liquid_step_;
     std::unordered_map<GlobalId, std::uint32_t> owned_index_;
     double liquid_initial_ = 0.0;
-    std::vector<Vec3> x_at_build_;
     std::vector<physics::Wall> walls_;
     std::vector<physics::WallCandidate> wall_candidates_;  // (particle, wall) pairs that may touch, from the last rebuild
     std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_history_;

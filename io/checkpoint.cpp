@@ -20,6 +20,8 @@
 #include <random>
 #include <regex>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -58,31 +60,16 @@ PlainHistory plain(const ContactHistory& h)
     return p;
 }
 
+/// One particle's checkpoint fields as bytes (ParticleStore::pack), behind its id (the sort key).
 struct ParticleRow {
     std::uint64_t id;
-    double x[3], v[3], omega[3], force[3], torque[3], x_at_build[3];
-    double radius, mass, inertia, film;
-    PlainHistory walls[k_max_walls];
+    std::byte fields[ParticleStore::bytes_per_particle(in_checkpoint)];
 };
 
 struct ContactRow {
     std::uint64_t first, second;
     PlainHistory h;
 };
-
-void put(double* out, const Vec3& v)
-{
-    for (int c = 0; c < 3; ++c) out[c] = v[c];
-}
-
-/// Gathers field `get(row)` (n doubles per row) of all rows into one flat array.
-template <class Row, class Get>
-std::vector<double> doubles(const std::vector<Row>& rows, std::size_t n, Get get)
-{
-    std::vector<double> out(rows.size() * n);
-    for (std::size_t k = 0; k < rows.size(); ++k) std::memcpy(&out[k * n], get(rows[k]), n * sizeof(double));
-    return out;
-}
 
 /// The history members of `n_per_row` histories per row, as the datasets store them.
 struct HistoryColumns {
@@ -150,6 +137,75 @@ void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& s
     h5::read_rows(g, "flags", rows, shape, c.flags.data(), comm, status);
 }
 
+// ---- one particle field as datasets, by its type (core/particle_fields.hpp) ----
+
+/// Trailing dataset shape of one row of a field (after the particle index).
+std::vector<hsize_t> row_shape(const std::vector<GlobalId>&, hsize_t) { return {}; }
+std::vector<hsize_t> row_shape(const std::vector<double>&, hsize_t) { return {}; }
+std::vector<hsize_t> row_shape(const std::vector<Vec3>&, hsize_t) { return {3}; }
+
+/// The datasets of a field, relative to /particles, with their trailing shapes (wall histories: a group).
+template <class T>
+std::vector<std::pair<std::string, std::vector<hsize_t>>> field_datasets(const FieldInfo& f, const std::vector<T>& column,
+                                                                         hsize_t walls)
+{
+    if constexpr (std::is_same_v<T, WallHistorySet>) {
+        const std::string g = std::string(f.name) + "/";
+        return {{g + "tangential_spring", {walls, 3}}, {g + "rolling_spring", {walls, 3}}, {g + "share_first", {walls}},
+                {g + "share_second", {walls}}, {g + "flags", {walls}}};
+    } else {
+        return {{f.name, row_shape(column, walls)}};
+    }
+}
+
+std::vector<double> flat(const std::vector<Vec3>& column)
+{
+    std::vector<double> out(3 * column.size());
+    for (std::size_t i = 0; i < column.size(); ++i)
+        for (int c = 0; c < 3; ++c) out[3 * i + static_cast<std::size_t>(c)] = column[i][c];
+    return out;
+}
+
+/// Writes one field's rows of this rank (block `rows`) into group g. Collective.
+template <class T>
+void write_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, const RowBlock& rows, std::size_t walls, MPI_Comm comm,
+                 h5::H5Status& status)
+{
+    if constexpr (std::is_same_v<T, WallHistorySet>) {
+        h5::Handle w = h5::create_group(g, f.name, status);
+        HistoryColumns history;
+        history.resize(column.size() * walls);
+        for (std::size_t i = 0; i < column.size(); ++i)
+            for (std::size_t j = 0; j < walls; ++j) history.set(i * walls + j, plain(column[i][j]));
+        write_histories(w.get(), rows, {walls}, history, comm, status);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+        h5::write_rows(g, f.name, rows, {3}, flat(column).data(), f.unit, comm, status);
+    } else {
+        h5::write_rows(g, f.name, rows, {}, column.data(), f.unit, comm, status);
+    }
+}
+
+/// Reads one field's rows of this rank (block `rows`, column already sized) from group g. Collective.
+template <class T>
+void read_field(hid_t g, const FieldInfo& f, std::vector<T>& column, const RowBlock& rows, std::size_t walls, MPI_Comm comm,
+                h5::H5Status& status)
+{
+    if constexpr (std::is_same_v<T, WallHistorySet>) {
+        h5::Handle w = h5::open_group(g, f.name, status);
+        HistoryColumns history;
+        history.resize(column.size() * walls);
+        read_histories(w.get(), rows, {walls}, history, comm, status);
+        for (std::size_t i = 0; i < column.size(); ++i)
+            for (std::size_t j = 0; j < walls; ++j) column[i][j] = history.get(i * walls + j);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+        std::vector<double> values(3 * column.size());
+        h5::read_rows(g, f.name, rows, {3}, values.data(), comm, status);
+        for (std::size_t i = 0; i < column.size(); ++i) column[i] = Vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
+    } else {
+        h5::read_rows(g, f.name, rows, {}, column.data(), comm, status);
+    }
+}
+
 std::string join_lines(const std::vector<std::string>& lines)
 {
     std::string out;
@@ -176,37 +232,22 @@ std::vector<std::string> split_lines(const std::string& text)
 
 /// Names, trailing shapes of the per-particle and per-contact datasets (for validation).
 struct Expected {
-    const char* name;
+    std::string name;
     std::vector<hsize_t> tail;
     bool per_contact;
 };
 
 std::vector<Expected> expected_datasets(hsize_t walls)
 {
-    return {
-        {"particles/id", {}, false},
-        {"particles/position", {3}, false},
-        {"particles/velocity", {3}, false},
-        {"particles/angular_velocity", {3}, false},
-        {"particles/force", {3}, false},
-        {"particles/torque", {3}, false},
-        {"particles/x_at_build", {3}, false},
-        {"particles/radius", {}, false},
-        {"particles/mass", {}, false},
-        {"particles/inertia", {}, false},
-        {"particles/film", {}, false},
-        {"particles/wall_history/tangential_spring", {walls, 3}, false},
-        {"particles/wall_history/rolling_spring", {walls, 3}, false},
-        {"particles/wall_history/share_first", {walls}, false},
-        {"particles/wall_history/share_second", {walls}, false},
-        {"particles/wall_history/flags", {walls}, false},
-        {"contacts/ids", {2}, true},
-        {"contacts/tangential_spring", {3}, true},
-        {"contacts/rolling_spring", {3}, true},
-        {"contacts/share_first", {}, true},
-        {"contacts/share_second", {}, true},
-        {"contacts/flags", {}, true},
-    };
+    std::vector<Expected> out;
+    const ParticleStore no_particles;
+    no_particles.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
+        for (auto& [name, tail] : field_datasets(f, column, walls)) out.push_back({"particles/" + name, tail, false});
+    });
+    for (auto [name, tail] : {std::pair<const char*, std::vector<hsize_t>>{"ids", {2}}, {"tangential_spring", {3}},
+                              {"rolling_spring", {3}}, {"share_first", {}}, {"share_second", {}}, {"flags", {}}})
+        out.push_back({std::string("contacts/") + name, tail, true});
+    return out;
 }
 
 /// Rank 0's verdict on a file given to --restart: "" when it may be read.
@@ -250,8 +291,8 @@ std::string validate(const std::string& path)
         std::vector<hsize_t> want{e.per_contact ? *m : *n};
         want.insert(want.end(), e.tail.begin(), e.tail.end());
         const std::vector<hsize_t> shape = h5::dataset_shape(root, e.name);
-        if (shape.empty()) return std::string("dataset '") + e.name + "' is missing or unreadable";
-        if (shape != want) return std::string("dataset '") + e.name + "' has the wrong shape";
+        if (shape.empty()) return "dataset '" + e.name + "' is missing or unreadable";
+        if (shape != want) return "dataset '" + e.name + "' has the wrong shape";
     }
     return "";
 }
@@ -266,6 +307,31 @@ std::string bad_history(const ContactHistory& h)
     return "";
 }
 
+/// The first problem of one field value of a particle ("" when it is fine): FieldInfo::check.
+std::string bad_value(const FieldInfo&, GlobalId, std::size_t) { return ""; }  // ids: checked for order
+
+std::string bad_value(const FieldInfo& f, const Vec3& value, std::size_t)
+{
+    return value.allFinite() ? "" : std::string("a non-finite ") + f.name;
+}
+
+std::string bad_value(const FieldInfo& f, double value, std::size_t)
+{
+    char text[96];
+    if (!std::isfinite(value)) std::snprintf(text, sizeof text, "a non-finite %s", f.name);
+    else if (f.check == FieldCheck::positive && !(value > 0.0)) std::snprintf(text, sizeof text, "%s = %.9g, not > 0", f.name, value);
+    else if (f.check == FieldCheck::non_negative && !(value >= 0.0)) std::snprintf(text, sizeof text, "%s = %.9g, not >= 0", f.name, value);
+    else return "";
+    return text;
+}
+
+std::string bad_value(const FieldInfo&, const WallHistorySet& histories, std::size_t walls)
+{
+    for (std::size_t w = 0; w < walls; ++w)
+        if (const std::string bad = bad_history(histories[w]); !bad.empty()) return bad + " with wall " + std::to_string(w);
+    return "";
+}
+
 /// The values read by this rank (its slabs pb, cb of the id order): particle ids strictly ascending
 /// across all ranks, finite vectors, physical sizes, canonical contacts in ascending order, sane
 /// histories. The first problem of this rank goes to `status`. Collective.
@@ -276,16 +342,11 @@ void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlo
     const auto particle = [&](std::size_t i) { return "particle " + std::to_string(s.gid[i]) + " (row " + std::to_string(i + pb.offset) + ")"; };
     for (std::size_t i = 0; i < n && status.ok(); ++i) {
         if (i > 0 && !(s.gid[i - 1] < s.gid[i])) status.fail("particle ids are not strictly ascending at row " + std::to_string(i + pb.offset));
-        else if (!(s.radius[i] > 0.0 && s.mass[i] > 0.0 && s.inertia[i] > 0.0 && std::isfinite(s.radius[i]) &&
-                   std::isfinite(s.mass[i]) && std::isfinite(s.inertia[i]) && std::isfinite(s.film[i]) && s.film[i] >= 0.0))
-            status.fail(particle(i) + " has an invalid radius, mass, inertia or film");
-        else if (!(s.x[i].allFinite() && s.v[i].allFinite() && s.omega[i].allFinite() && s.force[i].allFinite() &&
-                   s.torque[i].allFinite() && s.x_at_build[i].allFinite()))
-            status.fail(particle(i) + " has a non-finite position, velocity, angular velocity, force or torque");
-        else
-            for (std::size_t w = 0; w < static_cast<std::size_t>(state.walls) && status.ok(); ++w)
-                if (const std::string bad = bad_history(s.wall_history[i][w]); !bad.empty())
-                    status.fail(particle(i) + " has " + bad + " with wall " + std::to_string(w));
+        s.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
+            if (!status.ok()) return;
+            if (const std::string bad = bad_value(f, column[i], static_cast<std::size_t>(state.walls)); !bad.empty())
+                status.fail(particle(i) + " has " + bad);
+        });
     }
     for (std::size_t k = 0; k < m && status.ok(); ++k) {
         const ContactRecord& c = state.contacts[k];
@@ -332,14 +393,6 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 
 }  // namespace
 
-void CheckpointParticles::resize(std::size_t n)
-{
-    gid.resize(n);
-    for (auto* v : {&x, &this->v, &omega, &force, &torque, &x_at_build}) v->resize(n, Vec3::Zero());
-    for (auto* d : {&radius, &mass, &inertia, &film}) d->resize(n, 0.0);
-    wall_history.resize(n);
-}
-
 // ---------------------------------------------------------------------------------------------
 // write
 // ---------------------------------------------------------------------------------------------
@@ -351,20 +404,12 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const auto walls = static_cast<std::size_t>(state.walls);
     const CheckpointParticles& s = state.particles;
     std::vector<ParticleRow> prows(s.size());
+    std::vector<std::byte> packed;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        ParticleRow& r = prows[i];
-        r.id = s.gid[i];
-        put(r.x, s.x[i]);
-        put(r.v, s.v[i]);
-        put(r.omega, s.omega[i]);
-        put(r.force, s.force[i]);
-        put(r.torque, s.torque[i]);
-        put(r.x_at_build, s.x_at_build[i]);
-        r.radius = s.radius[i];
-        r.mass = s.mass[i];
-        r.inertia = s.inertia[i];
-        r.film = s.film[i];
-        for (int w = 0; w < k_max_walls; ++w) r.walls[w] = plain(s.wall_history[i][static_cast<std::size_t>(w)]);
+        packed.clear();
+        s.pack(i, in_checkpoint, packed);
+        prows[i].id = s.gid[i];
+        std::memcpy(prows[i].fields, packed.data(), sizeof prows[i].fields);
     }
     std::vector<ContactRow> crows(state.contacts.size());
     for (std::size_t k = 0; k < crows.size(); ++k)
@@ -378,7 +423,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const std::string context = "checkpoint '" + path + "'";
     h5::H5Status status;
     const std::uint64_t size_bound =
-        pb.total * (sizeof(ParticleRow) - (k_max_walls - walls) * sizeof(PlainHistory)) + cb.total * sizeof(ContactRow) +
+        pb.total * (sizeof(ParticleRow) - (k_max_walls - walls) * sizeof(WallHistory)) + cb.total * sizeof(ContactRow) +
         (state.map_sums.size() + state.angle_series.size()) * sizeof(double) + state.case_text.size() +
         state.case_dir.size() + join_lines(state.overrides).size() + join_lines(state.run_commits).size() +
         k_hdf5_metadata_allowance;
@@ -415,35 +460,12 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "initial_id_checksum", state.initial_id_checksum, status);
     {
         h5::Handle g = h5::create_group(root, "particles", status);
-        std::vector<std::uint64_t> ids(p.size());
-        for (std::size_t k = 0; k < p.size(); ++k) ids[k] = p[k].id;
-        h5::write_rows(g.get(), "id", pb, {}, ids.data(), "", comm, status);
-        const std::vector<hsize_t> vec{3};
-        h5::write_rows(g.get(), "position", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.x; }).data(), "m", comm, status);
-        h5::write_rows(g.get(), "velocity", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.v; }).data(), "m/s", comm,
-                       status);
-        h5::write_rows(g.get(), "angular_velocity", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.omega; }).data(),
-                       "rad/s", comm, status);
-        h5::write_rows(g.get(), "force", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.force; }).data(), "N", comm,
-                       status);
-        h5::write_rows(g.get(), "torque", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.torque; }).data(), "N m",
-                       comm, status);
-        h5::write_rows(g.get(), "x_at_build", pb, vec, doubles(p, 3, [](const ParticleRow& r) { return r.x_at_build; }).data(),
-                       "m", comm, status);
-        h5::write_rows(g.get(), "radius", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.radius; }).data(), "m", comm,
-                       status);
-        h5::write_rows(g.get(), "mass", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.mass; }).data(), "kg", comm,
-                       status);
-        h5::write_rows(g.get(), "inertia", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.inertia; }).data(),
-                       "kg m^2", comm, status);
-        h5::write_rows(g.get(), "film", pb, {}, doubles(p, 1, [](const ParticleRow& r) { return &r.film; }).data(), "m^3", comm,
-                       status);
-        h5::Handle w = h5::create_group(g.get(), "wall_history", status);
-        HistoryColumns history;
-        history.resize(p.size() * walls);
-        for (std::size_t k = 0; k < p.size(); ++k)
-            for (std::size_t j = 0; j < walls; ++j) history.set(k * walls + j, p[k].walls[j]);
-        write_histories(w.get(), pb, {walls}, history, comm, status);
+        ParticleStore sorted;  // this rank's block of the id order
+        sorted.resize_owned(p.size());
+        for (std::size_t k = 0; k < p.size(); ++k) sorted.unpack(k, in_checkpoint, p[k].fields, 0);
+        sorted.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
+            write_field(g.get(), f, column, pb, walls, comm, status);
+        });
     }
     {
         h5::Handle g = h5::create_group(root, "contacts", status);
@@ -528,30 +550,12 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     const auto n = static_cast<std::size_t>(pb.count);
     const auto m = static_cast<std::size_t>(cb.count);
     CheckpointParticles& s = state.particles;
-    s.resize(n);
+    s.resize_owned(n);
     {
         h5::Handle g = h5::open_group(root, "particles", status);
-        const hid_t gid = g.get();
-        std::vector<std::uint64_t> ids(n);
-        h5::read_rows(gid, "id", pb, {}, ids.data(), comm, status);
-        s.gid.assign(ids.begin(), ids.end());
-        const std::vector<hsize_t> vec{3};
-        for (auto [name, field] : {std::pair{"position", &s.x}, std::pair{"velocity", &s.v}, std::pair{"angular_velocity", &s.omega},
-                                   std::pair{"force", &s.force}, std::pair{"torque", &s.torque}, std::pair{"x_at_build", &s.x_at_build}}) {
-            std::vector<double> flat(3 * n);
-            h5::read_rows(gid, name, pb, vec, flat.data(), comm, status);
-            for (std::size_t i = 0; i < n; ++i) (*field)[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
-        }
-        for (auto [name, field] : {std::pair{"radius", &s.radius}, std::pair{"mass", &s.mass}, std::pair{"inertia", &s.inertia},
-                                   std::pair{"film", &s.film}})
-            h5::read_rows(gid, name, pb, {}, field->data(), comm, status);
-        h5::Handle w = h5::open_group(gid, "wall_history", status);
-        const auto walls = static_cast<std::size_t>(state.walls);
-        HistoryColumns history;
-        history.resize(n * walls);
-        read_histories(w.get(), pb, {walls}, history, comm, status);
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t j = 0; j < walls; ++j) s.wall_history[i][j] = history.get(i * walls + j);
+        s.for_each_field(in_checkpoint, [&](const FieldInfo& f, auto& column) {
+            read_field(g.get(), f, column, pb, static_cast<std::size_t>(state.walls), comm, status);
+        });
     }
     {
         h5::Handle g = h5::open_group(root, "contacts", status);

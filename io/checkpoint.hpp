@@ -13,10 +13,11 @@
 //      run_commits (every binary that advanced the run, one commit a line, oldest first),
 //      migrations, rebalance_migrations, audits_passed (run counters so far), initial_particles,
 //      initial_id_checksum (census at the run's start); these five are optional (older files)
-//   /particles/id (N) uint64 ascending, position velocity angular_velocity force torque
-//      x_at_build (N, 3), radius mass inertia film (N)
-//   /particles/wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first,
-//      share_second} (N, W), flags (N, W) uint8
+//   /particles/<name>: one dataset per field of core/particle_fields.hpp with the in_checkpoint
+//      policy, named as there, with its unit: id (N) uint64 ascending; position velocity
+//      angular_velocity force torque x_at_build (N, 3); radius mass inertia film (N);
+//      wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first, share_second}
+//      (N, W), flags (N, W) uint8
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
@@ -42,20 +43,9 @@
 namespace wetdem::io {
 
 inline constexpr std::int64_t k_checkpoint_format_version = 1;
-/// The per-particle fields of the store a checkpoint carries (tests compare it with
-/// k_migrate_fields: a field added to the store must be added to the checkpoint too).
-inline constexpr FieldSet k_checkpoint_fields = f_gid | f_position | f_velocity | f_angular_velocity | f_radius | f_mass |
-                                                f_inertia | f_film | f_wall_history;
-
-/// Particles of one rank (write: its owned particles in any order; read: a slab of the id order).
-struct CheckpointParticles {
-    std::vector<GlobalId> gid;
-    std::vector<Vec3> x, v, omega, force, torque, x_at_build;
-    std::vector<double> radius, mass, inertia, film;
-    std::vector<WallHistorySet> wall_history;
-    [[nodiscard]] std::size_t size() const noexcept { return gid.size(); }
-    void resize(std::size_t n);
-};
+/// Particles of one rank, owned only (write: its owned particles in any order; read: a slab of
+/// the id order): the fields of core/particle_fields.hpp with the in_checkpoint policy.
+using CheckpointParticles = ParticleStore;
 
 /// A live contact (touching or bridged) and its full history; first < second.
 struct ContactRecord {

@@ -10,12 +10,26 @@
 #include <cstring>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace wetdem::io {
 namespace {
 
-constexpr int k_doubles_per_particle = 12;  // x y z vx vy vz wx wy wz radius film liquid
+/// Numbers per particle after its id: the csv columns of every field but the id, then the liquid.
+std::size_t doubles_per_particle()
+{
+    std::size_t n = 1;
+    ParticleStore{}.for_each_field(0, [&n](const FieldInfo& f, const auto& column) {
+        using T = typename std::decay_t<decltype(column)>::value_type;
+        if (*f.csv == '\0' || std::is_same_v<T, GlobalId>) return;
+        n += std::is_same_v<T, Vec3> ? 3 : 1;
+    });
+    return n;
+}
+
+const int k_doubles_per_particle = static_cast<int>(doubles_per_particle());
 
 std::string write_sorted(const std::string& path, const std::vector<std::uint64_t>& gids,
                          const std::vector<double>& values)
@@ -27,11 +41,11 @@ std::string write_sorted(const std::string& path, const std::vector<std::uint64_
     const std::string tmp = path + ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
-    bool ok = std::fprintf(f, "%s\n", k_final_csv_header) > 0;
+    bool ok = std::fprintf(f, "%s\n", final_csv_header().c_str()) > 0;
     for (const std::size_t p : order) {
         if (!ok) break;
         ok = std::fprintf(f, "%" PRIu64, gids[p]) > 0;
-        const double* d = &values[p * k_doubles_per_particle];
+        const double* d = &values[p * static_cast<std::size_t>(k_doubles_per_particle)];
         for (int k = 0; k < k_doubles_per_particle && ok; ++k) ok = std::fprintf(f, ",%.17g", d[k]) > 0;
         ok = ok && std::fputc('\n', f) != EOF;
     }
@@ -48,6 +62,15 @@ std::string write_sorted(const std::string& path, const std::vector<std::uint64_
 
 }  // namespace
 
+std::string final_csv_header()
+{
+    std::string header;
+    ParticleStore{}.for_each_field(0, [&header](const FieldInfo& f, const auto&) {
+        if (*f.csv != '\0') header += std::string(header.empty() ? "" : ",") + f.csv;
+    });
+    return header + ",liquid";
+}
+
 void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
                      const std::string& path)
 {
@@ -61,11 +84,14 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
     if (!liquid.empty() && liquid.size() != n) throw std::invalid_argument("write_final_csv: one liquid value per owned particle");
     std::vector<std::uint64_t> gids(store.gid.begin(), store.gid.begin() + static_cast<std::ptrdiff_t>(n));
     std::vector<double> values;
-    values.reserve(n * k_doubles_per_particle);
+    values.reserve(n * static_cast<std::size_t>(k_doubles_per_particle));
     for (std::size_t i = 0; i < n; ++i) {
-        for (const Vec3* w : {&store.x[i], &store.v[i], &store.omega[i]}) values.insert(values.end(), w->data(), w->data() + 3);
-        values.push_back(store.radius[i]);
-        values.push_back(store.film[i]);
+        store.for_each_field(0, [&values, i](const FieldInfo& f, const auto& column) {
+            using T = typename std::decay_t<decltype(column)>::value_type;
+            if (*f.csv == '\0') return;
+            if constexpr (std::is_same_v<T, Vec3>) values.insert(values.end(), column[i].data(), column[i].data() + 3);
+            else if constexpr (std::is_same_v<T, double>) values.push_back(column[i]);
+        });
         values.push_back(liquid.empty() ? store.film[i] : liquid[i]);
     }
 
@@ -92,7 +118,7 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
     }
     const std::size_t all = rank == 0 ? static_cast<std::size_t>(total) : 0;
     std::vector<std::uint64_t> all_gids(all);
-    std::vector<double> all_values(all * k_doubles_per_particle);
+    std::vector<double> all_values(all * static_cast<std::size_t>(k_doubles_per_particle));
     MPI_Gatherv(gids.data(), my_count, MPI_UINT64_T, all_gids.data(), counts.data(), displs.data(), MPI_UINT64_T, 0, comm);
     MPI_Gatherv(values.data(), my_count * k_doubles_per_particle, MPI_DOUBLE, all_values.data(), value_counts.data(),
                 value_displs.data(), MPI_DOUBLE, 0, comm);

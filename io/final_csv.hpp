@@ -9,12 +9,13 @@
 
 namespace wetdem::io {
 
-/// Header of the file write_final_csv() writes. `film` is the particle's film alone; `liquid` is
+/// Header of the file write_final_csv() writes: the csv columns of the fields of
+/// core/particle_fields.hpp, in their order, then `liquid`. `film` is the particle's film alone; `liquid` is
 /// all of its liquid: film + its own share of each bridge + its wall bridges (the particle's
 /// liquid of DESIGN.md §3, physics::ParticleLiquid::own). Summed over the file, `liquid` is the
 /// run's total liquid; read_particle_csv() puts it back as film, so that a run started from the
 /// file begins with every drop (its bridges form again at the first step, from the films).
-inline constexpr const char* k_final_csv_header = "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,film,liquid";
+[[nodiscard]] std::string final_csv_header();
 
 /// Gathers the owned particles of every rank to rank 0, which writes them sorted by id, every value
 /// with 17 significant digits (so that reading the file back gives the same doubles, bit for bit).

@@ -31,11 +31,11 @@ void Halo::build(ParticleStore& store, const CellGrid& grid, const std::vector<i
     // 2. send the full ghost fields
     std::vector<std::vector<std::byte>> send(n_ranks);
     for (int r = 0; r < n_ranks; ++r)
-        for (auto i : exports[r]) store.pack(i, k_ghost_create_fields, send[r]);
+        for (auto i : exports[r]) store.pack(i, on_ghost_create, send[r]);
     const auto recv = exchange_bytes(send, comm);
 
     // 3. append the imports, grouped by source rank
-    const std::size_t create_bytes = store.bytes_per_particle(k_ghost_create_fields);
+    const std::size_t create_bytes = store.bytes_per_particle(on_ghost_create);
     std::size_t n_ghost = 0;
     for (const auto& buf : recv) n_ghost += buf.size() / create_bytes;
     store.resize_ghosts(n_ghost);
@@ -56,9 +56,9 @@ void Halo::build(ParticleStore& store, const CellGrid& grid, const std::vector<i
         recv_first_.push_back(slot);
         recv_count_.push_back(count);
         std::size_t offset = 0;
-        for (std::size_t k = 0; k < count; ++k) offset = store.unpack(slot++, k_ghost_create_fields, recv[r].data(), offset);
+        for (std::size_t k = 0; k < count; ++k) offset = store.unpack(slot++, on_ghost_create, recv[r].data(), offset);
     }
-    update_bytes_ = store.bytes_per_particle(k_ghost_update_fields);
+    update_bytes_ = store.bytes_per_particle(on_ghost_update);
     send_buf_.resize(send_ranks_.size());
     recv_buf_.resize(recv_ranks_.size());
     for (std::size_t k = 0; k < recv_ranks_.size(); ++k) recv_buf_[k].resize(recv_count_[k] * update_bytes_);
@@ -76,7 +76,7 @@ void Halo::start_update(ParticleStore& store) const
     }
     for (std::size_t k = 0; k < send_ranks_.size(); ++k) {
         send_buf_[k].clear();
-        for (auto i : send_index_[k]) store.pack(i, k_ghost_update_fields, send_buf_[k]);
+        for (auto i : send_index_[k]) store.pack(i, on_ghost_update, send_buf_[k]);
         requests_.emplace_back();
         check_mpi(MPI_Isend(send_buf_[k].data(), static_cast<int>(send_buf_[k].size()), MPI_BYTE, send_ranks_[k], tag,
                             comm_, &requests_.back()),
@@ -93,7 +93,7 @@ void Halo::finish_update(ParticleStore& store) const
     for (std::size_t k = 0; k < recv_ranks_.size(); ++k) {
         std::size_t offset = 0;
         for (std::size_t g = 0; g < recv_count_[k]; ++g)
-            offset = store.unpack(recv_first_[k] + g, k_ghost_update_fields, recv_buf_[k].data(), offset);
+            offset = store.unpack(recv_first_[k] + g, on_ghost_update, recv_buf_[k].data(), offset);
     }
 }
 

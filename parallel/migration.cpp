@@ -24,7 +24,7 @@ std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, MPI_Comm
         keep[i] = 0;
         ++n_left;
         auto& buf = send[dest[i]];
-        store.pack(i, k_migrate_fields, buf);
+        store.pack(i, on_migrate, buf);
         payload.clear();
         pack(i, payload);
         const std::uint64_t bytes = payload.size();

@@ -10,8 +10,8 @@ TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every 
     store.add_owned(42, Vec3(1, 2, 3), Vec3(4, 5, 6), Vec3(7, 8, 9), 0.5, 2.0, 0.2, 1e-9);
     store.wall_history[0][2].tangential_spring = Vec3(1e-6, 0, 0);
     std::vector<std::byte> buf;
-    store.pack(0, k_migrate_fields, buf);
-    REQUIRE(buf.size() == store.bytes_per_particle(k_migrate_fields));
+    store.pack(0, on_migrate, buf);
+    REQUIRE(buf.size() == ParticleStore::bytes_per_particle(on_migrate));
 
     ParticleStore other;
     other.add_owned(7, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 1.0);
@@ -37,4 +37,32 @@ TEST_CASE("Compacting and permuting owned particles keeps each particle's fields
     CHECK(store.gid[0] == 104);
     CHECK(store.x[0].x() == 4.0);
     CHECK(store.gid[2] == 102);
+}
+
+TEST_CASE("Every field of the registry is saved in checkpoints, and the policies nest as the halo and migration need", "[core]")
+{
+    // core/particle_fields.hpp: a migrating particle carries everything a ghost is made of, a ghost
+    // update sends a part of that, and a checkpoint keeps every field (a restart must continue exactly)
+    std::size_t fields = 0;
+    ParticleStore{}.for_each_field(0, [&](const FieldInfo& f, const auto&) {
+        ++fields;
+        INFO(f.name);
+        CHECK((f.policies & in_checkpoint) != 0);
+        if (f.policies & on_ghost_update) CHECK((f.policies & on_ghost_create) != 0);
+        if (f.policies & on_ghost_create) CHECK((f.policies & on_migrate) != 0);
+    });
+    CHECK(fields == 12);
+    CHECK(ParticleStore::bytes_per_particle(on_ghost_update) == 3 * sizeof(Vec3) + sizeof(double));
+    CHECK(ParticleStore::bytes_per_particle(0) == ParticleStore::bytes_per_particle(in_checkpoint));
+}
+
+TEST_CASE("A new particle slot starts with every field zero", "[core]")
+{
+    ParticleStore store;
+    store.resize_owned(2);
+    REQUIRE(store.num_owned() == 2);
+    CHECK(store.force[1] == Vec3::Zero());
+    CHECK(store.x_at_build[1] == Vec3::Zero());
+    CHECK(store.film[1] == 0.0);
+    CHECK(store.wall_history[1][0].bridge_volume() == 0.0);
 }

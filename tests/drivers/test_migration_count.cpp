@@ -83,9 +83,9 @@ io::CheckpointState without_particle(io::CheckpointState state, GlobalId id)
     io::CheckpointParticles& p = state.particles;
     const auto at = std::find(p.gid.begin(), p.gid.end(), id) - p.gid.begin();
     if (at == static_cast<std::ptrdiff_t>(p.size())) return state;
-    auto drop = [at](auto& column) { column.erase(column.begin() + at); };
-    drop(p.gid), drop(p.x), drop(p.v), drop(p.omega), drop(p.force), drop(p.torque), drop(p.x_at_build);
-    drop(p.radius), drop(p.mass), drop(p.inertia), drop(p.film), drop(p.wall_history);
+    std::vector<char> keep(p.size(), 1);
+    keep[static_cast<std::size_t>(at)] = 0;
+    p.compact_owned(keep);
     return state;
 }
 

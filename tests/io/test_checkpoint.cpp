@@ -294,11 +294,11 @@ TEST_CASE("Checkpoints with self-consistent checksums but values that make no se
     CHECK_THAT(message_after("nan_velocity", [&](io::CheckpointState& s) {
                    if (rank == edit_rank) s.particles.v[0][1] = std::nan("");
                }),
-               Contains("particle " + first_id + " ") && Contains("non-finite position, velocity"));
+               Contains("particle " + first_id + " ") && Contains("a non-finite velocity"));
     CHECK_THAT(message_after("negative_film", [&](io::CheckpointState& s) {
                    if (rank == edit_rank) s.particles.film[0] = -1e-12;
                }),
-               Contains("particle " + first_id + " ") && Contains("invalid radius, mass, inertia or film"));
+               Contains("particle " + first_id + " ") && Contains("film = -1e-12, not >= 0"));
     CHECK_THAT(message_after("duplicate_id", [&](io::CheckpointState& s) {
                    if (rank == edit_rank) s.particles.gid[1] = s.particles.gid[0];
                }),
@@ -349,10 +349,10 @@ TEST_CASE("The checkpoint series keeps the newest two and never a half-written f
     CHECK(fs::exists(newest));
 }
 
-TEST_CASE("A checkpoint carries every migrated particle field and every history member", "[io]")
+TEST_CASE("A checkpoint carries every history member", "[io]")
 {
-    // a field or member added to the store or to ContactHistory must be added to the checkpoint
-    CHECK(io::k_checkpoint_fields == k_migrate_fields);
+    // a member added to ContactHistory must be added to the checkpoint (its fields follow
+    // core/particle_fields.hpp, see tests/core/test_particle_store.cpp)
     CHECK(sizeof(ContactHistory) == 8 * sizeof(double) + 8);  // 2 Vec3, 2 shares, 3 flags + padding
 }
 
