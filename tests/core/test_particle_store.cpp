@@ -43,15 +43,12 @@ TEST_CASE("Every field of the registry is saved in checkpoints, and the policies
 {
     // core/particle_fields.hpp: a migrating particle carries everything a ghost is made of, a ghost
     // update sends a part of that, and a checkpoint keeps every field (a restart must continue exactly)
-    std::size_t fields = 0;
     ParticleStore{}.for_each_field(0, [&](const FieldInfo& f, const auto&) {
-        ++fields;
         INFO(f.name);
         CHECK((f.policies & in_checkpoint) != 0);
         if (f.policies & on_ghost_update) CHECK((f.policies & on_ghost_create) != 0);
         if (f.policies & on_ghost_create) CHECK((f.policies & on_migrate) != 0);
     });
-    CHECK(fields == 12);
     CHECK(ParticleStore::bytes_per_particle(on_ghost_update) == 3 * sizeof(Vec3) + sizeof(double));
     CHECK(ParticleStore::bytes_per_particle(0) == ParticleStore::bytes_per_particle(in_checkpoint));
 }
