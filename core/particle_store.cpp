@@ -101,13 +101,13 @@ std::size_t ParticleStore::unpack(std::size_t i, std::uint32_t policy, const std
     return offset;
 }
 
-std::size_t ParticleStore::unpack_new_owned(const std::byte* buf, std::size_t offset)
+std::size_t ParticleStore::unpack_new_owned(std::uint32_t policy, const std::byte* buf, std::size_t offset)
 {
     if (num_ghost() != 0) throw std::logic_error("ParticleStore::unpack_new_owned: ghosts present");
     const std::size_t i = size();
     resize_all(i + 1);
     num_owned_ = i + 1;
-    return unpack(i, on_migrate, buf, offset);
+    return unpack(i, policy, buf, offset);
 }
 
 }  // namespace wetdem

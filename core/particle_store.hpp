@@ -70,8 +70,8 @@ public:
     /// Reads one particle's fields of a policy from buf at offset into slot i; returns the new offset.
     std::size_t unpack(std::size_t i, std::uint32_t policy, const std::byte* buf, std::size_t offset);
 
-    /// Appends a new owned particle from packed `migrate` bytes. \pre no ghosts
-    std::size_t unpack_new_owned(const std::byte* buf, std::size_t offset);
+    /// Appends a new owned particle from its packed fields of `policy` (the others zero). \pre no ghosts
+    std::size_t unpack_new_owned(std::uint32_t policy, const std::byte* buf, std::size_t offset);
 
 private:
     void resize_all(std::size_t n);

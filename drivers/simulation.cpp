@@ -9,18 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 
 namespace wetdem::drivers {
-
-std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
-{
-    return static_cast<std::size_t>(mix64(k.first * 0x9e3779b97f4a7c15ULL ^ k.second));
-}
 
 Simulation::Simulation(const io::SimulationSpec& spec, MPI_Comm comm) : Simulation(spec, make_initial_particles(spec), comm) {}
 
@@ -163,7 +157,7 @@ void Simulation::compute_forces()
         [this](const auto& model) {
             using Law = typename std::decay_t<decltype(model)>::Law;
             physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &*liquid_ : nullptr, dt_,
-                                         pair_history_, pair_results_, events_, [this] {
+                                         contacts_.histories(), pair_results_, events_, [this] {
                                              timer_.mark(Phase::Pairs);
                                              halo_.finish_update(store_);
                                              timer_.mark(Phase::Halo);
@@ -181,12 +175,7 @@ void Simulation::rebuild(bool repartition)
 {
     ++rebuilds_;
     // 1. keep the history of every live contact, keyed by its ids
-    saved_history_.clear();
-    std::vector<PairKey> keys(list_.num_pairs());
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-        keys[p] = {store_.gid[list_.first[p]], store_.gid[list_.second[p]]};
-        if (pair_history_[p].alive()) saved_history_[keys[p]] = pair_history_[p];
-    }
+    contacts_.save_live(store_, list_);
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
     if (repartition) {
@@ -199,28 +188,14 @@ void Simulation::rebuild(bool repartition)
     for (std::size_t i = 0; i < store_.num_owned(); ++i) dest[i] = cell_owner_[grid_.cell_of(store_.x[i])];
 
     // 3. migrate, each particle with the histories of its live contacts
-    using Entry = std::pair<PairKey, ContactHistory>;
-    auto pack = [this, &keys](std::size_t i, std::vector<std::byte>& buf) {
-        for (const Incidence* e = list_.incident_begin(i); e != list_.incident_end(i); ++e) {
-            if (!pair_history_[e->pair].alive()) continue;
-            const Entry entry{keys[e->pair], pair_history_[e->pair]};
-            const std::size_t at = buf.size();
-            buf.resize(at + sizeof(Entry));
-            std::memcpy(buf.data() + at, &entry, sizeof(Entry));
-        }
-    };
-    auto unpack = [this](std::size_t, const std::byte* data, std::size_t bytes) {
-        for (std::size_t at = 0; at + sizeof(Entry) <= bytes; at += sizeof(Entry)) {
-            Entry entry;
-            std::memcpy(static_cast<void*>(&entry), data + at, sizeof(Entry));
-            saved_history_[entry.first] = entry.second;
-        }
-    };
     store_.clear_ghosts();
-    const auto sent = static_cast<std::int64_t>(parallel::migrate(store_, dest, comm_, pack, unpack));
+    const auto sent = static_cast<std::int64_t>(parallel::migrate_with_records<HistoryRecord>(
+        store_, dest, on_migrate, comm_, [this](std::size_t i) { return contacts_.records_of(i, list_); },
+        [this](std::size_t, const std::vector<HistoryRecord>& arrived) { contacts_.adopt(arrived); }));
     migrations_ += sent;
     if (repartition) rebalance_migrations_ += sent;
     arrange_after_migration();
+    std::copy(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()), store_.x_at_build.begin());
 }
 
 void Simulation::arrange_after_migration()
@@ -235,39 +210,16 @@ void Simulation::arrange_after_migration()
     });
     store_.permute_owned(order);
     halo_.build(store_, grid_, cell_owner_, comm_);
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> bridged;
-    if (liquid_) {
-        std::unordered_map<GlobalId, std::uint32_t> local;
-        for (std::size_t i = 0; i < store_.size(); ++i) local[store_.gid[i]] = static_cast<std::uint32_t>(i);
-        for (const auto& [key, h] : saved_history_) {
-            if (!h.wet) continue;
-            const auto a = local.find(key.first), b = local.find(key.second);
-            if (a != local.end() && b != local.end()) bridged.emplace_back(a->second, b->second);
-        }
-    }
-    list_.build(store_, grid_, margin_, bridged);
+    list_.build(store_, grid_, margin_, liquid_ ? contacts_.bridged_pairs(store_) : std::vector<std::pair<std::uint32_t, std::uint32_t>>{});
 
-    // 5. the new pairs take their history back
-    pair_history_.assign(list_.num_pairs(), ContactHistory{});
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-        const auto it = saved_history_.find({store_.gid[list_.first[p]], store_.gid[list_.second[p]]});
-        if (it != saved_history_.end()) pair_history_[p] = it->second;
-    }
+    // 5. the new pairs take their history back; every bridge of an owned particle must be listed
+    //    again, or its liquid would be lost: check it
+    const std::size_t lost_bridges = contacts_.take_back(store_, list_);
+    if (liquid_ && lost_bridges != 0)
+        throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(lost_bridges) +
+                               " liquid bridges left the neighbour list before rupturing");
     owned_index_.clear();
     for (std::size_t i = 0; i < store_.num_owned(); ++i) owned_index_[store_.gid[i]] = static_cast<std::uint32_t>(i);
-    // Every bridge of an owned particle must be listed again, or its liquid would be lost:
-    // check it.
-    std::size_t saved_bridges = 0;
-    for (const auto& [key, h] : saved_history_)
-        saved_bridges += h.wet && (owned_index_.count(key.first) || owned_index_.count(key.second));
-    if (liquid_) {
-        std::size_t listed = 0;
-        for (std::size_t p = 0; p < list_.num_pairs(); ++p) listed += pair_history_[p].wet;
-        if (listed != saved_bridges)
-            throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(saved_bridges - listed) +
-                                   " liquid bridges left the neighbour list before rupturing");
-    }
-    std::copy(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()), store_.x_at_build.begin());
     physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
 }
 
@@ -275,7 +227,7 @@ std::optional<std::string> Simulation::audit()
 {
     timer_.restart();
     auto result = parallel::audit_particles(store_, census_, step_, comm_);
-    if (!result && liquid_) result = parallel::audit_bridges(store_, list_, pair_history_, halo_, step_, comm_);
+    if (!result && liquid_) result = parallel::audit_bridges(store_, list_, contacts_.histories(), halo_, step_, comm_);
     if (!result && liquid_) {
         const double drift = liquid_drift();
         if (!(std::abs(drift) <= k_max_liquid_drift)) {
@@ -324,13 +276,13 @@ double Simulation::total_kinetic_energy() const
 
 std::int64_t Simulation::total_contacts() const
 {
-    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(store_, list_, pair_history_));
+    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(store_, list_, contacts_.histories()));
     return parallel::allreduce(local, parallel::Op::Sum, comm_);
 }
 
 physics::LiquidTally Simulation::total_liquid() const
 {
-    physics::LiquidTally t = physics::tally_liquid(store_, list_, pair_history_);
+    physics::LiquidTally t = physics::tally_liquid(store_, list_, contacts_.histories());
     std::vector<double> sums{t.film, t.bridges};
     parallel::allreduce(sums, parallel::Op::Sum, comm_);
     t.film = sums[0];
@@ -344,10 +296,10 @@ std::vector<std::int64_t> Simulation::bridge_volume_histogram(int bins) const
     std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
     if (liquid_) {
         for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-            if (!pair_history_[p].wet || store_.is_ghost(list_.first[p])) continue;
+            if (!contacts_.histories()[p].wet || store_.is_ghost(list_.first[p])) continue;
             const double v_max = physics::bridge_max_volume(
                 *liquid_, physics::bridge_radius(store_.radius[list_.first[p]], store_.radius[list_.second[p]]));
-            const double fraction = pair_history_[p].bridge_volume() / v_max;
+            const double fraction = contacts_.histories()[p].bridge_volume() / v_max;
             ++counts[static_cast<std::size_t>(std::clamp(static_cast<int>(fraction * bins), 0, bins - 1))];
         }
     }
@@ -357,7 +309,7 @@ std::vector<std::int64_t> Simulation::bridge_volume_histogram(int bins) const
 
 physics::ParticleLiquid Simulation::liquid_per_particle() const
 {
-    return physics::liquid_per_particle(store_, list_, pair_history_);
+    return physics::liquid_per_particle(store_, list_, contacts_.histories());
 }
 
 double Simulation::mean_bridge_force() const
@@ -365,7 +317,7 @@ double Simulation::mean_bridge_force() const
     std::vector<double> sum_and_count{0.0, 0.0};
     if (liquid_) {
         for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-            const ContactHistory& h = pair_history_[p];
+            const ContactHistory& h = contacts_.histories()[p];
             const std::uint32_t i = list_.first[p], j = list_.second[p];
             if (!h.wet || store_.is_ghost(i)) continue;
             const double separation =
@@ -384,9 +336,9 @@ void Simulation::liquid_events()
     timer_.restart();
     liquid_step_.begin(list_.num_pairs());
     liquid_step_.film_start = store_.film;
-    physics::apply_local_liquid_events(store_, list_, events_, *liquid_, pair_history_, liquid_step_);
+    physics::apply_local_liquid_events(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
     reconcile_bridges();
-    physics::resolve_bridges(store_, list_, events_, *liquid_, pair_history_, liquid_step_);
+    physics::resolve_bridges(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
     if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, *wall_bridges_);
     timer_.mark(Phase::Liquid);
 }
@@ -398,7 +350,7 @@ void Simulation::reconcile_bridges()
         GlobalId to, from;
         double share, added;
     };
-    std::vector<std::vector<std::byte>> out(halo_.ghost_source_ranks().size());
+    std::vector<std::vector<Offer>> out(halo_.ghost_source_ranks().size());
     for (const std::uint32_t p : liquid_step_.touched_pairs()) {
         const std::uint32_t a = list_.first[p], b = list_.second[p];
         if (store_.is_ghost(a) == store_.is_ghost(b)) continue;  // both owned: nothing to send
@@ -406,21 +358,14 @@ void Simulation::reconcile_bridges()
         const physics::BridgeOffer& offer = liquid_step_[p].end[mine];
         if (!offer.changed) continue;
         const std::uint32_t ghost = mine == 0 ? b : a;
-        const Offer record{store_.gid[ghost], store_.gid[mine == 0 ? a : b], offer.share, offer.added};
-        auto& buf = out[halo_.ghost_source_index(ghost)];
-        const std::size_t at = buf.size();
-        buf.resize(at + sizeof(Offer));
-        std::memcpy(buf.data() + at, &record, sizeof(Offer));
+        out[halo_.ghost_source_index(ghost)].push_back({store_.gid[ghost], store_.gid[mine == 0 ? a : b], offer.share, offer.added});
     }
-    const std::vector<std::byte> in = halo_.send_to_ghost_owners(out);
-    for (std::size_t at = 0; at + sizeof(Offer) <= in.size(); at += sizeof(Offer)) {
-        Offer record;
-        std::memcpy(&record, in.data() + at, sizeof(Offer));
+    for (const Offer& record : halo_.send_to_ghost_owners(out)) {
         const Incidence* e = list_.find_incidence(store_, owned_index_.at(record.to), record.from);
         if (e == nullptr)
             throw std::logic_error("bridge reconciliation: particle " + std::to_string(record.to) + " has no pair with " +
                                    std::to_string(record.from));
-        physics::BridgeOffer& theirs = liquid_step_.touch(e->pair, pair_history_[e->pair]).end[e->is_first ? 1 : 0];
+        physics::BridgeOffer& theirs = liquid_step_.touch(e->pair, contacts_.histories()[e->pair]).end[e->is_first ? 1 : 0];
         theirs = {record.share, record.added, true};
     }
 }
@@ -429,7 +374,7 @@ std::optional<ContactHistory> Simulation::contact_history(GlobalId a, GlobalId b
 {
     const PairKey key{std::min(a, b), std::max(a, b)};
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        if (store_.gid[list_.first[p]] == key.first && store_.gid[list_.second[p]] == key.second) return pair_history_[p];
+        if (store_.gid[list_.first[p]] == key.first && store_.gid[list_.second[p]] == key.second) return contacts_.histories()[p];
     return std::nullopt;
 }
 
@@ -437,7 +382,7 @@ std::vector<std::pair<PairKey, ContactHistory*>> Simulation::listed_pairs_for_te
 {
     std::vector<std::pair<PairKey, ContactHistory*>> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &pair_history_[p]});
+        out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &contacts_.histories()[p]});
     return out;
 }
 
@@ -445,8 +390,8 @@ std::vector<std::pair<PairKey, ContactHistory>> Simulation::live_contacts() cons
 {
     std::vector<std::pair<PairKey, ContactHistory>> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        if (pair_history_[p].touching && !store_.is_ghost(list_.first[p]))
-            out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, pair_history_[p]});
+        if (contacts_.histories()[p].touching && !store_.is_ghost(list_.first[p]))
+            out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, contacts_.histories()[p]});
     return out;
 }
 
@@ -480,9 +425,8 @@ void Simulation::restore(const io::CheckpointState& state)
     for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
 
-    // 2. this rank's slab as owned particles at their build positions, with the forces of the last step
+    // 2. this rank's slab as owned particles, every field as saved
     store_ = in;
-    std::copy(in.x_at_build.begin(), in.x_at_build.end(), store_.x.begin());
 
     // 3. every contact to the rank(s) whose slab holds one of its particles. The slabs are
     //    consecutive runs of the id order: the first id of each slab locates a particle.
@@ -496,76 +440,47 @@ void Simulation::restore(const io::CheckpointState& state)
         const auto it = std::upper_bound(starts.begin(), starts.end(), std::make_pair(id, std::numeric_limits<int>::max()));
         return it == starts.begin() ? starts.front().second : std::prev(it)->second;
     };
-    using Entry = std::pair<PairKey, ContactHistory>;
-    auto append_entry = [](std::vector<std::byte>& buf, const Entry& entry) {
-        const std::size_t at = buf.size();
-        buf.resize(at + sizeof(Entry));
-        std::memcpy(buf.data() + at, &entry, sizeof(Entry));
-    };
-    std::vector<std::vector<std::byte>> send(static_cast<std::size_t>(n_ranks));
+    std::vector<std::vector<HistoryRecord>> send(static_cast<std::size_t>(n_ranks));
     for (const io::ContactRecord& c : state.contacts) {
-        const Entry entry{{c.first, c.second}, c.history};
+        const HistoryRecord record{{c.first, c.second}, c.history};
         const int a = holder(c.first), b = holder(c.second);
-        append_entry(send[static_cast<std::size_t>(a)], entry);
-        if (b != a) append_entry(send[static_cast<std::size_t>(b)], entry);
+        send[static_cast<std::size_t>(a)].push_back(record);
+        if (b != a) send[static_cast<std::size_t>(b)].push_back(record);
     }
-    const auto received = parallel::exchange_bytes(send, comm_);
-    std::vector<std::vector<Entry>> attached(n);  // per slab particle, its contacts
+    std::vector<std::vector<HistoryRecord>> attached(n);  // per slab particle, its contacts
     auto slab_index = [&in](GlobalId id) -> long {
         const auto it = std::lower_bound(in.gid.begin(), in.gid.end(), id);
         return it != in.gid.end() && *it == id ? static_cast<long>(it - in.gid.begin()) : -1;
     };
     std::string missing;  // a contact naming a particle the checkpoint does not hold (an edited file)
-    for (const auto& buf : received)
-        for (std::size_t at = 0; at + sizeof(Entry) <= buf.size(); at += sizeof(Entry)) {
-            Entry entry;
-            std::memcpy(static_cast<void*>(&entry), buf.data() + at, sizeof(Entry));
-            for (const GlobalId end : {entry.first.first, entry.first.second})
-                if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(entry);
-                else if (holder(end) == me && missing.empty())
-                    missing = "the checkpoint's contact of particles " + std::to_string(entry.first.first) + " and " +
-                              std::to_string(entry.first.second) + " names particle " + std::to_string(end) +
-                              ", which it does not hold";
-        }
+    for (const HistoryRecord& record : parallel::send_to_ranks(send, comm_))
+        for (const GlobalId end : {record.key.first, record.key.second})
+            if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(record);
+            else if (holder(end) == me && missing.empty())
+                missing = "the checkpoint's contact of particles " + std::to_string(record.key.first) + " and " +
+                          std::to_string(record.key.second) + " names particle " + std::to_string(end) + ", which it does not hold";
     if (const int finder = parallel::allreduce(missing.empty() ? n_ranks : me, parallel::Op::Min, comm_); finder < n_ranks) {
         parallel::broadcast(missing, finder, comm_);
         throw io::CaseError(missing);
     }
 
-    // 4. every particle to the owner of its cell, carrying force, torque, its current position
-    //    and its contacts; then the second half of a rebuild
-    saved_history_.clear();
-    std::unordered_map<GlobalId, Vec3> now_at;
+    // 4. every particle to the owner of its cell at the last build, with every field (its position
+    //    now, the forces of the last step) and its contacts; then the second half of a rebuild,
+    //    from the build positions
+    contacts_.clear_saved();
     std::vector<int> dest(n);
     for (std::size_t i = 0; i < n; ++i) {
         dest[i] = cell_owner_[grid_.cell_of(in.x_at_build[i])];
-        if (dest[i] != me) continue;
-        now_at[in.gid[i]] = in.x[i];
-        for (const Entry& e : attached[i]) saved_history_[e.first] = e.second;
+        if (dest[i] == me) contacts_.adopt(attached[i]);
     }
-    auto pack = [&](std::size_t i, std::vector<std::byte>& buf) {
-        const Vec3 head[3] = {in.force[i], in.torque[i], in.x[i]};
-        buf.resize(sizeof head);
-        std::memcpy(buf.data(), static_cast<const void*>(head), sizeof head);
-        for (const Entry& e : attached[i]) append_entry(buf, e);
-    };
-    auto unpack = [&](std::size_t i, const std::byte* data, std::size_t bytes) {
-        Vec3 head[3];
-        std::memcpy(static_cast<void*>(head), data, sizeof head);
-        store_.force[i] = head[0];
-        store_.torque[i] = head[1];
-        now_at[store_.gid[i]] = head[2];
-        for (std::size_t at = sizeof head; at + sizeof(Entry) <= bytes; at += sizeof(Entry)) {
-            Entry entry;
-            std::memcpy(static_cast<void*>(&entry), data + at, sizeof(Entry));
-            saved_history_[entry.first] = entry.second;
-        }
-    };
     ++rebuilds_;
-    parallel::migrate(store_, dest, comm_, pack, unpack);  // from reader slabs: not counted as migrations
-    arrange_after_migration();  // x_at_build = the build positions
-    for (std::size_t i = 0; i < store_.num_owned(); ++i) store_.x[i] = now_at.at(store_.gid[i]);
-    halo_.update(store_);
+    parallel::migrate_with_records<HistoryRecord>(  // from reader slabs: not counted as migrations
+        store_, dest, in_checkpoint, comm_, [&attached](std::size_t i) { return attached[i]; },
+        [this](std::size_t, const std::vector<HistoryRecord>& arrived) { contacts_.adopt(arrived); });
+    std::swap(store_.x, store_.x_at_build);  // the lists, cells and ghosts from the build positions
+    arrange_after_migration();
+    std::swap(store_.x, store_.x_at_build);  // back: owned positions now and at the build ...
+    halo_.update(store_);                    // ... and the ghosts' positions now
 
     step_ = state.step;
     liquid_initial_ = state.liquid_initial;
@@ -597,9 +512,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.initial_id_checksum = census_.id_checksum;
     out.particles = store_;
     out.particles.clear_ghosts();
-    for (std::size_t k = 0; k < list_.num_pairs(); ++k)
-        if (pair_history_[k].alive() && !store_.is_ghost(list_.first[k]))
-            out.contacts.push_back({store_.gid[list_.first[k]], store_.gid[list_.second[k]], pair_history_[k]});
+    for (const HistoryRecord& r : contacts_.live_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
     return out;
 }
 
@@ -628,7 +541,7 @@ std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
     const bool have_forces = pair_results_.active.size() == list_.num_pairs();  // not before the first step of a restart
     std::vector<io::SnapshotContact> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-        const ContactHistory& h = pair_history_[p];
+        const ContactHistory& h = contacts_.histories()[p];
         const std::uint32_t i = list_.first[p], j = list_.second[p];
         if (!h.alive() || store_.is_ghost(i)) continue;
         const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);

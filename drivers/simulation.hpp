@@ -7,6 +7,7 @@
 // number of ranks (issue #7).
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
+#include "core/contact_store.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "core/phase_timer.hpp"
@@ -33,15 +34,6 @@
 #include <vector>
 
 namespace wetdem::drivers {
-
-/// Key of a contact: the two global ids, lower first.
-struct PairKey {
-    GlobalId first, second;
-    bool operator==(const PairKey& o) const noexcept { return first == o.first && second == o.second; }
-};
-struct PairKeyHash {
-    std::size_t operator()(const PairKey& k) const noexcept;
-};
 
 /// Particles that changed owner rank over a run (drivers::Simulation::total_migrations).
 struct RunCounts {
@@ -195,7 +187,7 @@ private:
     ParticleStore store_;
     parallel::Halo halo_;
     NeighborList list_;
-    std::vector<ContactHistory> pair_history_;
+    ContactStore contacts_;  // the history of every listed pair, and its hand-over at rebuilds
     physics::PairResults pair_results_;
     physics::StateBatch wall_batch_;  // scratch of add_wall_forces
     std::optional<physics::LiquidBridgeParams> liquid_;
@@ -206,7 +198,6 @@ private:
     double liquid_initial_ = 0.0;
     std::vector<physics::Wall> walls_;
     std::vector<physics::WallCandidate> wall_candidates_;  // (particle, wall) pairs that may touch, from the last rebuild
-    std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_history_;
     parallel::ParticleCensus census_;
     PhaseTimer timer_;
     double imbalance_ = 1.0;

@@ -185,24 +185,18 @@ std::optional<std::string> audit_bridges(const ParticleStore& store, const Neigh
     if (auto failure = finding.agree(comm)) return failure;
 
     // 2. each copy of a cross-rank bridge to the owner of the other end, compared there
-    std::vector<std::vector<std::byte>> out(halo.ghost_source_ranks().size());
+    std::vector<std::vector<BridgeCopy>> out(halo.ghost_source_ranks().size());
     for (std::size_t p = list.num_local_pairs(); p < list.num_pairs(); ++p) {
         if (!history[p].wet) continue;
         const std::uint32_t a = list.first[p], b = list.second[p];
         const std::uint32_t ghost = store.is_ghost(a) ? a : b, owned = ghost == a ? b : a;
-        const BridgeCopy c = copy_of(store.gid[ghost], store.gid[owned], history[p], me);
-        auto& buf = out[halo.ghost_source_index(ghost)];
-        const std::size_t at = buf.size();
-        buf.resize(at + sizeof c);
-        std::memcpy(buf.data() + at, &c, sizeof c);
+        out[halo.ghost_source_index(ghost)].push_back(copy_of(store.gid[ghost], store.gid[owned], history[p], me));
     }
-    const std::vector<std::byte> in = halo.send_to_ghost_owners(out);
+    const std::vector<BridgeCopy> in = halo.send_to_ghost_owners(out);
     std::unordered_map<GlobalId, std::uint32_t> owned_index;
     if (!in.empty())
         for (std::size_t i = 0; i < store.num_owned(); ++i) owned_index[store.gid[i]] = static_cast<std::uint32_t>(i);
-    for (std::size_t at = 0; at + sizeof(BridgeCopy) <= in.size(); at += sizeof(BridgeCopy)) {
-        BridgeCopy theirs;
-        std::memcpy(&theirs, in.data() + at, sizeof theirs);
+    for (const BridgeCopy& theirs : in) {
         const Finding::Key key{std::min(theirs.to, theirs.from), std::max(theirs.to, theirs.from)};
         if (!finding.beats(key)) continue;
         const std::string pair = "bridge between particles " + std::to_string(key.first) + " and " +

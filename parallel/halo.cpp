@@ -104,7 +104,7 @@ std::size_t Halo::ghost_source_index(std::size_t slot) const noexcept
     return k;
 }
 
-std::vector<std::byte> Halo::send_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const
+std::vector<std::byte> Halo::send_bytes_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const
 {
     constexpr int tag = 7003;
     requests_.clear();

@@ -9,6 +9,7 @@
 // The plan knows local indices, ranks and bytes only, never physics.
 #include "core/cell_grid.hpp"
 #include "core/particle_store.hpp"
+#include "parallel/records.hpp"
 
 #include <mpi.h>
 
@@ -36,10 +37,17 @@ public:
     void start_update(ParticleStore& store) const;
     void finish_update(ParticleStore& store) const;
 
-    /// Sends to_owner[k] to ghost_source_ranks()[k] (the owners of this rank's ghosts) and
-    /// returns, concatenated in rank order, what the ranks holding this rank's particles as
-    /// ghosts sent here. Collective over the halo neighbours.
-    [[nodiscard]] std::vector<std::byte> send_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const;
+    /// Sends the records to_owner[k] to ghost_source_ranks()[k] (the owners of this rank's
+    /// ghosts) and returns, concatenated in rank order, what the ranks holding this rank's
+    /// particles as ghosts sent here. Collective over the halo neighbours.
+    template <class Record>
+    [[nodiscard]] std::vector<Record> send_to_ghost_owners(const std::vector<std::vector<Record>>& to_owner) const
+    {
+        std::vector<std::vector<std::byte>> bytes(to_owner.size());
+        for (std::size_t k = 0; k < to_owner.size(); ++k) append_records(bytes[k], to_owner[k]);
+        const std::vector<std::byte> in = send_bytes_to_ghost_owners(bytes);
+        return records_from<Record>(in.data(), in.size());
+    }
 
     /// Ranks that own this rank's ghosts, and which of them owns ghost slot `slot`.
     [[nodiscard]] const std::vector<int>& ghost_source_ranks() const noexcept { return recv_ranks_; }
@@ -50,6 +58,8 @@ public:
     [[nodiscard]] std::size_t num_neighbor_ranks() const noexcept { return send_ranks_.size(); }
 
 private:
+    [[nodiscard]] std::vector<std::byte> send_bytes_to_ghost_owners(const std::vector<std::vector<std::byte>>& to_owner) const;
+
     MPI_Comm comm_ = MPI_COMM_NULL;
     std::vector<int> send_ranks_, recv_ranks_;
     std::vector<std::vector<std::uint32_t>> send_index_;  // per send rank, local indices

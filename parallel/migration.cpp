@@ -7,14 +7,14 @@
 
 namespace wetdem::parallel {
 
-std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, MPI_Comm comm, const PackPayload& pack,
-                    const UnpackPayload& unpack)
+std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, std::uint32_t policy, MPI_Comm comm,
+                    const PackPayload& pack, const UnpackPayload& unpack)
 {
     if (store.num_ghost() != 0 || dest.size() != store.num_owned())
         throw std::logic_error("migrate: ghosts present or dest size != num_owned");
     const int me = rank(comm), n_ranks = size(comm);
 
-    // Message per particle: [migrated fields][payload size: uint64][payload bytes].
+    // Message per particle: [fields of the policy][payload size: uint64][payload bytes].
     std::vector<std::vector<std::byte>> send(n_ranks);
     std::vector<char> keep(store.num_owned(), 1);
     std::vector<std::byte> payload;
@@ -24,7 +24,7 @@ std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, MPI_Comm
         keep[i] = 0;
         ++n_left;
         auto& buf = send[dest[i]];
-        store.pack(i, on_migrate, buf);
+        store.pack(i, policy, buf);
         payload.clear();
         pack(i, payload);
         const std::uint64_t bytes = payload.size();
@@ -38,7 +38,7 @@ std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, MPI_Comm
     for (const auto& buf : recv) {
         std::size_t offset = 0;
         while (offset < buf.size()) {
-            offset = store.unpack_new_owned(buf.data(), offset);
+            offset = store.unpack_new_owned(policy, buf.data(), offset);
             std::uint64_t bytes = 0;
             std::memcpy(&bytes, buf.data() + offset, sizeof(bytes));
             offset += sizeof(bytes);

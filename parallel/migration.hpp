@@ -1,7 +1,9 @@
 #pragma once
-// Migration of owned particles to the ranks that now own them, each with an opaque payload of
-// bytes (its contact history, packed by the caller). parallel/ never interprets the payload.
+// Migration of owned particles to the ranks that now own them: the fields of a policy
+// (core/particle_fields.hpp: on_migrate in a rebuild, in_checkpoint when a restart spreads a
+// checkpoint's slabs) and, per particle, records of the caller's type (its contact histories).
 #include "core/particle_store.hpp"
+#include "parallel/records.hpp"
 
 #include <mpi.h>
 
@@ -16,10 +18,24 @@ using PackPayload = std::function<void(std::size_t i, std::vector<std::byte>& bu
 /// Receives the payload of a particle that arrived at local index i.
 using UnpackPayload = std::function<void(std::size_t i, const std::byte* data, std::size_t bytes)>;
 
+/// Sends every owned particle i with dest[i] != this rank there, with its fields of `policy` and
+/// the payload pack(i) appends; unpack(j, ...) receives the payload of a particle that arrived at
+/// local index j.
 /// \pre store has no ghosts; dest[i] is the new owner of owned particle i (same size as owned)
 /// \post particles with dest != this rank are gone; received ones are appended (by source rank,
 ///       in the sender's order). Returns how many particles left this rank. Collective.
-std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, MPI_Comm comm, const PackPayload& pack,
-                    const UnpackPayload& unpack);
+std::size_t migrate(ParticleStore& store, const std::vector<int>& dest, std::uint32_t policy, MPI_Comm comm,
+                    const PackPayload& pack, const UnpackPayload& unpack);
+
+/// migrate() with a typed payload: records_of(i) gives the records (std::vector<Record>) that
+/// travel with owned particle i, arrived(j, records) takes those of a particle that arrived at j.
+template <class Record, class RecordsOf, class Arrived>
+std::size_t migrate_with_records(ParticleStore& store, const std::vector<int>& dest, std::uint32_t policy, MPI_Comm comm,
+                                 RecordsOf&& records_of, Arrived&& arrived)
+{
+    return migrate(
+        store, dest, policy, comm, [&](std::size_t i, std::vector<std::byte>& buf) { append_records<Record>(buf, records_of(i)); },
+        [&](std::size_t j, const std::byte* data, std::size_t bytes) { arrived(j, records_from<Record>(data, bytes)); });
+}
 
 }  // namespace wetdem::parallel

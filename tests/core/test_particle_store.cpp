@@ -15,7 +15,7 @@ TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every 
 
     ParticleStore other;
     other.add_owned(7, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 1.0, 1.0, 1.0);
-    const std::size_t end = other.unpack_new_owned(buf.data(), 0);
+    const std::size_t end = other.unpack_new_owned(on_migrate, buf.data(), 0);
     REQUIRE(end == buf.size());
     REQUIRE(other.num_owned() == 2);
     CHECK(other.gid[1] == 42);

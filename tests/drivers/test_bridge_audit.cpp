@@ -26,11 +26,11 @@ std::string root_text(std::string text, MPI_Comm comm)
 
 /// The lowest wet pair of this rank whose ends are owned / a ghost as asked (`cross`: one end a
 /// ghost; otherwise the first end owned), or nullptr.
-std::pair<drivers::PairKey, ContactHistory*> pick_bridge(drivers::Simulation& sim, bool cross)
+std::pair<PairKey, ContactHistory*> pick_bridge(drivers::Simulation& sim, bool cross)
 {
     const ParticleStore& s = sim.particles();
     std::set<GlobalId> ghosts(s.gid.begin() + static_cast<std::ptrdiff_t>(s.num_owned()), s.gid.end());
-    std::pair<drivers::PairKey, ContactHistory*> best{{0, 0}, nullptr};
+    std::pair<PairKey, ContactHistory*> best{{0, 0}, nullptr};
     for (const auto& [key, h] : sim.listed_pairs_for_test()) {
         if (!h->wet) continue;
         const bool first_ghost = ghosts.count(key.first) > 0, second_ghost = ghosts.count(key.second) > 0;

@@ -1,0 +1,83 @@
+#include "core/contact_store.hpp"
+
+#include "core/keyed_random.hpp"
+
+#include <unordered_set>
+
+namespace wetdem {
+
+namespace {
+
+PairKey key_of(std::size_t p, const ParticleStore& store, const NeighborList& list)
+{
+    return {store.gid[list.first[p]], store.gid[list.second[p]]};
+}
+
+}  // namespace
+
+std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
+{
+    return static_cast<std::size_t>(mix64(k.first * 0x9e3779b97f4a7c15ULL ^ k.second));
+}
+
+void ContactStore::save_live(const ParticleStore& store, const NeighborList& list)
+{
+    saved_.clear();
+    keys_.resize(list.num_pairs());
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        keys_[p] = key_of(p, store, list);
+        if (histories_[p].alive()) saved_[keys_[p]] = histories_[p];
+    }
+}
+
+std::vector<HistoryRecord> ContactStore::records_of(std::size_t i, const NeighborList& list) const
+{
+    std::vector<HistoryRecord> out;
+    for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e)
+        if (histories_[e->pair].alive()) out.push_back({keys_[e->pair], histories_[e->pair]});
+    return out;
+}
+
+void ContactStore::adopt(const std::vector<HistoryRecord>& records)
+{
+    for (const HistoryRecord& r : records) saved_[r.key] = r.history;
+}
+
+std::vector<std::pair<std::uint32_t, std::uint32_t>> ContactStore::bridged_pairs(const ParticleStore& store) const
+{
+    std::unordered_map<GlobalId, std::uint32_t> local;
+    for (std::size_t i = 0; i < store.size(); ++i) local[store.gid[i]] = static_cast<std::uint32_t>(i);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    for (const auto& [key, h] : saved_) {
+        if (!h.wet) continue;
+        const auto a = local.find(key.first), b = local.find(key.second);
+        if (a != local.end() && b != local.end()) out.emplace_back(a->second, b->second);
+    }
+    return out;
+}
+
+std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborList& list)
+{
+    histories_.assign(list.num_pairs(), ContactHistory{});
+    std::size_t listed_bridges = 0;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        const auto it = saved_.find(key_of(p, store, list));
+        if (it == saved_.end()) continue;
+        histories_[p] = it->second;
+        listed_bridges += it->second.wet;
+    }
+    std::unordered_set<GlobalId> owned(store.gid.begin(), store.gid.begin() + static_cast<std::ptrdiff_t>(store.num_owned()));
+    std::size_t saved_bridges = 0;
+    for (const auto& [key, h] : saved_) saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
+    return saved_bridges - listed_bridges;
+}
+
+std::vector<HistoryRecord> ContactStore::live_owned(const ParticleStore& store, const NeighborList& list) const
+{
+    std::vector<HistoryRecord> out;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p)
+        if (histories_[p].alive() && !store.is_ghost(list.first[p])) out.push_back({key_of(p, store, list), histories_[p]});
+    return out;
+}
+
+}  // namespace wetdem

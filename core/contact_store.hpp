@@ -1,0 +1,70 @@
+#pragma once
+// The contact history of a run, in one place: one ContactHistory per pair of the neighbour list
+// (histories()[p] belongs to pair p of the last build), and its hand-over across a rebuild, keyed
+// by the canonical pair (lower global id first), so a contact keeps its springs and its bridge
+// whatever the particles' local indices, ranks and list positions become:
+//   save_live(store, list)        before the rebuild: every live contact (touching or bridged) by key
+//   records_of(i, list)           the live contacts of owned particle i, to travel with it
+//   adopt(records)                those that arrived with particles from other ranks
+//   bridged_pairs(store)          the local index pairs of the saved bridges whose two ends are here
+//   take_back(store, list)        after the new list is built: each listed pair takes its history
+// No MPI: the records travel through parallel/ (migration, checkpoint redistribution).
+#include "core/contact_history.hpp"
+#include "core/neighbor_list.hpp"
+#include "core/particle_store.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace wetdem {
+
+/// Key of a contact: the two global ids, lower first.
+struct PairKey {
+    GlobalId first, second;
+    bool operator==(const PairKey& o) const noexcept { return first == o.first && second == o.second; }
+};
+struct PairKeyHash {
+    std::size_t operator()(const PairKey& k) const noexcept;
+};
+
+/// A contact's history with its key, as it travels between ranks (parallel/records.hpp).
+struct HistoryRecord {
+    PairKey key;
+    ContactHistory history;
+};
+
+class ContactStore {
+public:
+    /// History of each pair of the last list build, in pair order.
+    [[nodiscard]] std::vector<ContactHistory>& histories() noexcept { return histories_; }
+    [[nodiscard]] const std::vector<ContactHistory>& histories() const noexcept { return histories_; }
+
+    /// Before a rebuild: keeps the history of every live contact of the list, by key (replacing
+    /// whatever was saved).
+    void save_live(const ParticleStore& store, const NeighborList& list);
+    /// The live contacts of particle i of the list save_live() saw, to travel with it (also after
+    /// the ghosts have been removed from the store).
+    [[nodiscard]] std::vector<HistoryRecord> records_of(std::size_t i, const NeighborList& list) const;
+    /// Forgets every saved history.
+    void clear_saved() noexcept { saved_.clear(); }
+    /// Adds (or replaces) saved histories.
+    void adopt(const std::vector<HistoryRecord>& records);
+    /// Local index pairs of the saved bridges whose two particles are both in the store: the
+    /// list must hold them whatever their distance.
+    [[nodiscard]] std::vector<std::pair<std::uint32_t, std::uint32_t>> bridged_pairs(const ParticleStore& store) const;
+    /// After the list was built: every pair takes its saved history (a new pair: none). Returns
+    /// how many saved bridges with an owned end found no pair (their liquid would be lost: 0).
+    std::size_t take_back(const ParticleStore& store, const NeighborList& list);
+    /// The live contacts whose lower-gid particle is owned (each contact once over the ranks).
+    [[nodiscard]] std::vector<HistoryRecord> live_owned(const ParticleStore& store, const NeighborList& list) const;
+
+private:
+    std::vector<ContactHistory> histories_;
+    std::vector<PairKey> keys_;  // of the pairs of the list save_live() saw (valid after its ghosts are gone)
+    std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_;
+};
+
+}  // namespace wetdem

@@ -1,0 +1,71 @@
+#pragma once
+// Typed messages: plain records (structs of numbers, ids and Eigen vectors) sent between ranks.
+// This is the one place where records become bytes and back; callers in drivers/ and io/ name a
+// record type and the ranks it goes to, never a byte offset.
+//   send_to_ranks(out, comm)               out[r] to rank r (every rank may be a destination)
+//   send_to_owners(records, owner_of, comm) each record to the rank owner_of(record)
+//   migrate_with_records(...)              (parallel/migration.hpp) a particle with its records
+//   Halo::send_to_ghost_owners<Record>     (parallel/halo.hpp) records to the owners of ghosts
+// A record is copied as its bytes, so it must be standard-layout and trivially destructible with
+// no pointers (Eigen's fixed-size vectors are packed doubles: core/contact_history.hpp checks it).
+#include "parallel/comm.hpp"
+
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+namespace wetdem::parallel {
+
+template <class Record>
+constexpr bool k_is_plain_record = std::is_standard_layout_v<Record> && std::is_trivially_destructible_v<Record>;
+
+/// Appends the bytes of `records` to buf.
+template <class Record>
+void append_records(std::vector<std::byte>& buf, const std::vector<Record>& records)
+{
+    static_assert(k_is_plain_record<Record>, "records travel as their bytes");
+    if (records.empty()) return;
+    const std::size_t at = buf.size();
+    buf.resize(at + records.size() * sizeof(Record));
+    std::memcpy(buf.data() + at, static_cast<const void*>(records.data()), records.size() * sizeof(Record));
+}
+
+/// The records held by `bytes` bytes at data (a multiple of sizeof(Record)).
+template <class Record>
+std::vector<Record> records_from(const std::byte* data, std::size_t bytes)
+{
+    static_assert(k_is_plain_record<Record>, "records travel as their bytes");
+    std::vector<Record> out(bytes / sizeof(Record));
+    if (!out.empty()) std::memcpy(static_cast<void*>(out.data()), data, out.size() * sizeof(Record));
+    return out;
+}
+
+/// out[r] goes to rank r; returns what every rank sent here, in rank order (and each rank's in
+/// its order). \pre out.size() == size(comm). Collective.
+template <class Record>
+std::vector<Record> send_to_ranks(const std::vector<std::vector<Record>>& out, MPI_Comm comm)
+{
+    std::vector<std::vector<std::byte>> send(out.size());
+    for (std::size_t r = 0; r < out.size(); ++r) append_records(send[r], out[r]);
+    std::vector<Record> in;
+    for (const auto& bytes : exchange_bytes(send, comm)) {
+        const std::vector<Record> part = records_from<Record>(bytes.data(), bytes.size());
+        in.insert(in.end(), part.begin(), part.end());
+    }
+    return in;
+}
+
+/// Every record to the rank owner_of(record) (0 <= rank < size(comm)); returns what this rank
+/// received, in rank order. Collective.
+template <class Record, class OwnerOf>
+std::vector<Record> send_to_owners(const std::vector<Record>& records, OwnerOf owner_of, MPI_Comm comm)
+{
+    std::vector<std::vector<Record>> out(static_cast<std::size_t>(size(comm)));
+    for (const Record& r : records) out[static_cast<std::size_t>(owner_of(r))].push_back(r);
+    return send_to_ranks(out, comm);
+}
+
+}  // namespace wetdem::parallel
