@@ -185,7 +185,7 @@ void Simulation::rebuild(bool repartition)
     std::vector<PairKey> keys(list_.num_pairs());
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
         keys[p] = {store_.gid[list_.first[p]], store_.gid[list_.second[p]]};
-        if (pair_history_[p].alive()) saved_history_[keys[p]] = pair_history_[p];
+        if (pair_history_[p].engaged()) saved_history_[keys[p]] = pair_history_[p];
     }
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
@@ -202,7 +202,7 @@ void Simulation::rebuild(bool repartition)
     using Entry = std::pair<PairKey, ContactHistory>;
     auto pack = [this, &keys](std::size_t i, std::vector<std::byte>& buf) {
         for (const Incidence* e = list_.incident_begin(i); e != list_.incident_end(i); ++e) {
-            if (!pair_history_[e->pair].alive()) continue;
+            if (!pair_history_[e->pair].engaged()) continue;
             const Entry entry{keys[e->pair], pair_history_[e->pair]};
             const std::size_t at = buf.size();
             buf.resize(at + sizeof(Entry));
@@ -617,7 +617,7 @@ io::CheckpointState Simulation::checkpoint_state() const
         p.wall_history[i] = store_.wall_history[i];
     }
     for (std::size_t k = 0; k < list_.num_pairs(); ++k)
-        if (pair_history_[k].alive() && !store_.is_ghost(list_.first[k]))
+        if (pair_history_[k].engaged() && !store_.is_ghost(list_.first[k]))
             out.contacts.push_back({store_.gid[list_.first[k]], store_.gid[list_.second[k]], pair_history_[k]});
     return out;
 }
@@ -644,19 +644,19 @@ std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
 
 std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
 {
-    const bool have_forces = pair_results_.active.size() == list_.num_pairs();  // not before the first step of a restart
+    const bool have_forces = pair_results_.exerts_force.size() == list_.num_pairs();  // not before the first step of a restart
     std::vector<io::SnapshotContact> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
         const ContactHistory& h = pair_history_[p];
         const std::uint32_t i = list_.first[p], j = list_.second[p];
-        if (!h.alive() || store_.is_ghost(i)) continue;
+        if (!h.engaged() || store_.is_ghost(i)) continue;
         const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);
         const double dist = d.norm();
         io::SnapshotContact c;
         c.first = store_.gid[i];
         c.second = store_.gid[j];
         c.overlap = store_.radius[i] + store_.radius[j] - dist;
-        c.normal_force = have_forces && pair_results_.active[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
+        c.normal_force = have_forces && pair_results_.exerts_force[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
         c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
         out.push_back(c);
     }

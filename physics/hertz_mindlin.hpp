@@ -24,8 +24,7 @@
 // contact opens.
 // Refs: H. Hertz (1882); R. D. Mindlin, J. Appl. Mech. 16 (1949) 259; Di Renzo & Di Maio,
 // Chem. Eng. Sci. 59 (2004) 525, doi:10.1016/j.ces.2003.09.037; LIGGGHTS hertz/history model.
-#include "core/contact_history.hpp"
-#include "core/vec3.hpp"
+#include "core/lanes.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/damping_calibration.hpp"
 #include "physics/material.hpp"
@@ -48,13 +47,13 @@ struct HertzMindlin {
         RollingModel rolling_model = RollingModel::epsd2;  ///< rolling law
     };
 
-    /// One contact as plain numbers: the body of the vectorised contact loop
-    /// (physics/contact_batch.hpp) and, through evaluate(), of every single contact.
+    /// One contact (physics/contact_law.hpp): the body of the vectorised contact loops
+    /// (physics/contact_batch.hpp) and, through evaluate_contact(), of a contact on its own.
     /// xi_t, xi_r: the tangential and rolling springs, updated. Rolling: the rolling law, which
     /// must be p.rolling_model (a template parameter so that the loop is compiled once per law).
     template <RollingModel Rolling>
-    [[nodiscard]] [[gnu::always_inline]] static inline LaneContactForce
-    evaluate_lane(const LanePairState& s, const Params& p, double dt, Lane3<double>& xi_t, Lane3<double>& xi_r) noexcept
+    [[nodiscard]] [[gnu::always_inline]] static inline ContactForce
+    evaluate(const PairState& s, const Params& p, double dt, Lane3<double>& xi_t, Lane3<double>& xi_r) noexcept
     {
         const Lane3<double>& n = s.normal;
         const double sqrt_r_delta = std::sqrt(s.r_eff * s.overlap);
@@ -70,22 +69,11 @@ struct HertzMindlin {
         const Lane3<double> m_roll =
             RollingResistance::torque<Rolling>(n, s.omega_rel, s.r_eff, s_n, f_n, p.rolling_friction, dt, xi_r);
         const Lane3<double> n_x_ft = cross(n, f_t);  // (-b_i n) x F_t = -b_i (n x F_t), (b_j n) x (-F_t) = -b_j (n x F_t)
-        LaneContactForce out;
+        ContactForce out;
         out.force_on_i = f_n * n + f_t;
         out.torque_on_i = m_roll - s.branch_i * n_x_ft;
         out.torque_on_j = -(s.branch_j * n_x_ft + m_roll);
         out.normal_force = f_n;
-        return out;
-    }
-
-    [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
-    {
-        Lane3<double> xi_t = to_lane(h.tangential_spring), xi_r = to_lane(h.rolling_spring);
-        const ContactForce out = to_contact_force(with_rolling_model(p.rolling_model, [&](auto rolling) {
-            return evaluate_lane<decltype(rolling)::value>(lane_state(s), p, s.dt, xi_t, xi_r);
-        }));
-        h.tangential_spring = to_vec3(xi_t);
-        h.rolling_spring = to_vec3(xi_r);
         return out;
     }
 };

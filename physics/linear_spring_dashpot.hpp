@@ -24,8 +24,7 @@
 // contact opens.
 // Refs: P. A. Cundall & O. D. L. Strack, Geotechnique 29 (1979) 47, doi:10.1680/geot.1979.29.1.47;
 // T. Schwager & T. Poschel, Granular Matter 9 (2007) 465, doi:10.1007/s10035-007-0065-z (clipping).
-#include "core/contact_history.hpp"
-#include "core/vec3.hpp"
+#include "core/lanes.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/damping_calibration.hpp"
 #include "physics/material.hpp"
@@ -49,23 +48,28 @@ struct LinearSpringDashpot {
         RollingModel rolling_model = RollingModel::epsd2;  ///< rolling law
     };
 
-    [[nodiscard]] static ContactForce evaluate(const PairState& s, const Params& p, ContactHistory& h) noexcept
+    /// One contact (physics/contact_law.hpp), as HertzMindlin::evaluate. The torques are formed as
+    /// (-b_i n) x F_t and (b_j n) x (-F_t), not from n x F_t as Hertz-Mindlin does: the two
+    /// orders round differently, and each law keeps the bits of its reference runs.
+    template <RollingModel Rolling>
+    [[nodiscard]] [[gnu::always_inline]] static inline ContactForce
+    evaluate(const PairState& s, const Params& p, double dt, Lane3<double>& xi_t, Lane3<double>& xi_r) noexcept
     {
-        const Vec3& n = s.normal;
-        const double v_n = s.v_contact.dot(n);
+        const Lane3<double>& n = s.normal;
+        const double v_n = dot(s.v_contact, n);
         const double gamma_n = 2.0 * p.damping_ratio * std::sqrt(s.m_eff * p.normal_stiffness);
         const double f_n = std::max(p.normal_stiffness * s.overlap - gamma_n * v_n, 0.0);
 
-        const Vec3 v_t = s.v_contact - v_n * n;
+        const Lane3<double> v_t = s.v_contact - v_n * n;
         const double gamma_t = 2.0 * p.tangential_damping_ratio * std::sqrt(s.m_eff * p.tangential_stiffness);
-        const Vec3 f_t = limited_spring(n, v_t, p.tangential_stiffness, gamma_t, p.friction * f_n, s.dt,
-                                        h.tangential_spring);
-        const Vec3 m_roll = RollingResistance::torque(p.rolling_model, n, s.omega_rel, s.r_eff, p.normal_stiffness,
-                                                      f_n, p.rolling_friction, s.dt, h.rolling_spring);
+        const Lane3<double> f_t =
+            limited_spring(n, v_t, p.tangential_stiffness, gamma_t, p.friction * f_n, dt, xi_t);
+        const Lane3<double> m_roll = RollingResistance::torque<Rolling>(n, s.omega_rel, s.r_eff, p.normal_stiffness,
+                                                                         f_n, p.rolling_friction, dt, xi_r);
         ContactForce out;
         out.force_on_i = f_n * n + f_t;
-        out.torque_on_i = (-s.branch_i * n).cross(f_t) + m_roll;
-        out.torque_on_j = (s.branch_j * n).cross(-f_t) - m_roll;
+        out.torque_on_i = cross((-s.branch_i) * n, f_t) + m_roll;
+        out.torque_on_j = cross(s.branch_j * n, -f_t) - m_roll;
         out.normal_force = f_n;
         return out;
     }

@@ -5,7 +5,7 @@ namespace wetdem::physics {
 void gather_pair_forces(ParticleStore& s, const NeighborList& list, PairResults& results)
 {
     const PairResult* const res = results.value.data();
-    const std::uint8_t* const active = results.active.data();
+    const std::uint8_t* const exerts_force = results.exerts_force.data();
     const Incidence* const incidence = list.incidence.data();
     const std::uint32_t* const offset = list.offset.data();
     Vec3* const force = s.force.data();
@@ -14,12 +14,12 @@ void gather_pair_forces(ParticleStore& s, const NeighborList& list, PairResults&
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         const std::uint32_t begin = offset[i], end = offset[i + 1];
         if (incident.size() < end - begin) incident.resize(end - begin);
-        // the active incident entries, still in partner-gid order, picked without branches
+        // the incident entries that exert a force, still in partner-gid order, picked without branches
         std::uint32_t* const picked = incident.data();
         std::uint32_t n = 0;
         for (std::uint32_t e = begin; e < end; ++e) {
             picked[n] = e;
-            n += active[incidence[e].pair];
+            n += exerts_force[incidence[e].pair];
         }
         Vec3 f = force[i], t = torque[i];
         for (std::uint32_t k = 0; k < n; ++k) {

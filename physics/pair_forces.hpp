@@ -32,18 +32,18 @@ struct PairResult {
 
 /// What pass 1 leaves for pass 2, one slot per listed pair, and the scratch space of both.
 struct PairResults {
-    std::vector<PairResult> value;     ///< valid where active
-    std::vector<std::uint8_t> active;  ///< 1: the pair exerts a force this step (touching or bridged)
-    /// 1 unless the pair was known to be apart, unbridged and without elastic memory at the last
-    /// call (then its history is all clear and pass 1 need not read it); recomputed from the
-    /// history when the list is rebuilt. It stays valid because between two calls a pair can only
-    /// gain a bridge while it touches (the liquid events).
-    std::vector<std::uint8_t> live;
-    std::uint64_t live_list_build = ~std::uint64_t{0};
-    ContactBatch touching;                 ///< this step's touching pairs
-    BridgeBatch bridged;                   ///< this step's bridged pairs (liquid runs)
-    std::vector<std::uint32_t> apart_live; ///< this step's live pairs that are apart
-    std::vector<std::uint32_t> incident;   ///< gather: one particle's active incident pairs
+    std::vector<PairResult> value;           ///< valid where exerts_force
+    std::vector<std::uint8_t> exerts_force;  ///< 1: the pair exerts a force this step (touching or bridged)
+    /// 0 only for a pair known not to be engaged (ContactHistory::engaged) at the end of the last
+    /// call: its history is clear and pass 1 need not read it. Recomputed from the history when
+    /// the list is rebuilt. It stays valid because between two calls a pair can only gain a
+    /// bridge while it touches (the liquid events).
+    std::vector<std::uint8_t> may_be_engaged;
+    std::uint64_t may_be_engaged_list_build = ~std::uint64_t{0};
+    ContactBatch touching;                     ///< this step's touching pairs
+    BridgeBatch bridged;                       ///< this step's bridged pairs (liquid runs)
+    std::vector<std::uint32_t> apart_engaged;  ///< this step's apart pairs that may be engaged
+    std::vector<std::uint32_t> incident;       ///< gather: one particle's incident pairs that exert a force
 };
 
 /// Liquid event of a pair in the current step.
@@ -59,10 +59,10 @@ inline void open_contact(ContactHistory& h) noexcept
 }
 
 /// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged in results.touching and
-/// evaluated together (physics/contact_batch.hpp) when the law has a lane form, else one by one.
-/// Between two calls with the same list build the history may change only by the liquid events
-/// (see PairResults::live). `between` runs once the pairs of two owned particles are done and
-/// before any ghost is read (the ghosts' halo update can finish there).
+/// evaluated together (physics/contact_batch.hpp). Between two calls with the same list build the
+/// history may change only by the liquid events (see PairResults::may_be_engaged). `between`
+/// runs once the pairs of two owned particles are done and before any ghost is read (the ghosts'
+/// halo update can finish there).
 /// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
@@ -73,22 +73,19 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
     results.value.resize(n_pairs);
-    results.active.resize(n_pairs);
+    results.exerts_force.resize(n_pairs);
     events.assign(n_pairs, BridgeEvent::none);
     ContactBatch& batch = results.touching;
     batch.clear(n_pairs);
     BridgeBatch& bridges = results.bridged;
     bridges.clear(liquid != nullptr ? n_pairs : 0);
-    if (results.live_list_build != list.build_count() || results.live.size() != n_pairs) {
-        results.live.resize(n_pairs);
-        for (std::size_t p = 0; p < n_pairs; ++p) {
-            const ContactHistory& h = history[p];
-            results.live[p] = h.touching || h.wet || h.formed_dry;
-        }
-        results.live_list_build = list.build_count();
+    if (results.may_be_engaged_list_build != list.build_count() || results.may_be_engaged.size() != n_pairs) {
+        results.may_be_engaged.resize(n_pairs);
+        for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
+        results.may_be_engaged_list_build = list.build_count();
     }
-    std::fill(results.active.begin(), results.active.end(), std::uint8_t{0});
-    results.apart_live.resize(n_pairs);
+    std::fill(results.exerts_force.begin(), results.exerts_force.end(), std::uint8_t{0});
+    results.apart_engaged.resize(n_pairs);
     // Raw pointers: the stores below cannot then make the compiler reload the vectors' data
     // pointers in every iteration.
     const std::uint32_t* const first = list.first.data();
@@ -100,9 +97,9 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     const double* const mass = s.mass.data();
     ContactHistory* const hist = history.data();
     PairResult* const res = results.value.data();
-    std::uint8_t* const active = results.active.data();
-    std::uint8_t* const live = results.live.data();
-    std::uint32_t* const apart_live = results.apart_live.data();
+    std::uint8_t* const exerts_force = results.exerts_force.data();
+    std::uint8_t* const may_be_engaged = results.may_be_engaged.data();
+    std::uint32_t* const apart_engaged = results.apart_engaged.data();
     BridgeEvent* const ev = events.data();
     const bool periodic = grid.any_periodic();
     auto separation_vector = [&](std::size_t p) {
@@ -110,13 +107,13 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         return periodic ? grid.minimum_image(d) : d;
     };
 
-    // 1a. without branches: the touching pairs (their d staged at once) and the live pairs that
-    //     are apart; the others (most listed pairs: apart, dry, history clear) exert nothing and
+    // 1a. without branches: the touching pairs (their d staged at once) and the apart pairs that
+    //     may be engaged; the others (most listed pairs: apart, dry, history clear) exert nothing and
     //     keep their clear history. 1b. the rest of the touching pairs staged. First for the
     //     pairs of two owned particles, then (after `between`, e.g. the ghosts' update) the others.
     batch.tag.resize(n_pairs);
     std::uint32_t* const touching_pair = batch.tag.data();
-    const ColumnView staged = batch.view();
+    const StagedView<ContactColumns> staged = batch.view();
     std::size_t n_touching = 0, n_apart = 0;
     auto classify_and_stage = [&](std::size_t p_begin, std::size_t p_end) {
         const std::size_t k_begin = n_touching;
@@ -124,17 +121,17 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
             const Vec3 d = separation_vector(p);
             const double reach = radius[first[p]] + radius[second[p]];
             const bool touching = d.squaredNorm() < reach * reach;
-            staged.put(ContactColumn::d, n_touching, to_lane(d));
+            staged.put(column::d{}, n_touching, to_lane(d));
             touching_pair[n_touching] = static_cast<std::uint32_t>(p);
-            apart_live[n_apart] = static_cast<std::uint32_t>(p);
+            apart_engaged[n_apart] = static_cast<std::uint32_t>(p);
             n_touching += static_cast<std::size_t>(touching);
-            n_apart += static_cast<std::size_t>(!touching & (live[p] != 0));
+            n_apart += static_cast<std::size_t>(!touching & (may_be_engaged[p] != 0));
         }
         for (std::size_t k = k_begin; k < n_touching; ++k) {
             const std::uint32_t p = touching_pair[k], i = first[p], j = second[p];
             const ContactHistory& h = hist[p];
-            active[p] = 1;
-            live[p] = 1;
+            exerts_force[p] = 1;
+            may_be_engaged[p] = 1;
             batch.stage(k, to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i], radius[j],
                         mass[i], mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
         }
@@ -144,44 +141,36 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     classify_and_stage(list.num_local_pairs(), n_pairs);
     batch.tag.resize(n_touching);
 
-    // 1c. the live pairs apart open; their bridges staged
+    // 1c. the contacts of the apart pairs that may be engaged open; their bridges staged
     for (std::size_t c = 0; c < n_apart; ++c) {
-        const std::uint32_t p = apart_live[c];
+        const std::uint32_t p = apart_engaged[c];
         ContactHistory& h = hist[p];
         if (h.touching || h.formed_dry) open_contact(h);
-        live[p] = h.wet;
+        may_be_engaged[p] = h.wet;
         if (!h.wet) continue;
-        active[p] = 1;  // apart, bridged
+        exerts_force[p] = 1;  // apart, bridged
         res[p] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
         if (liquid != nullptr)
             bridges.add(p, to_lane(separation_vector(p)), radius[first[p]], radius[second[p]], h.bridge_volume());
     }
 
     // 1d. the contact law over the touching pairs
-    if constexpr (has_lane_evaluation<Law>::value) evaluate_contacts<Law>(batch, params, dt);
+    evaluate_contacts<Law>(batch, params, dt);
 
     // 1e. results and springs back to the pairs' slots; the bridges of touching pairs staged
     for (std::size_t k = 0; k < batch.size(); ++k) {
         const std::uint32_t p = batch.tag[k];
         ContactHistory& h = hist[p];
         PairResult& out = res[p];
-        if constexpr (has_lane_evaluation<Law>::value) {
-            h.tangential_spring = to_vec3(batch.get(ContactColumn::tangential_spring, k));
-            h.rolling_spring = to_vec3(batch.get(ContactColumn::rolling_spring, k));
-            out.force_on_first = to_vec3(batch.get(ContactColumn::force_on_i, k));
-            out.torque_on_first = to_vec3(batch.get(ContactColumn::torque_on_i, k));
-            out.torque_on_second = to_vec3(batch.get(ContactColumn::torque_on_j, k));
-        } else {
-            const std::uint32_t i = first[p], j = second[p];
-            const PairState state = make_sphere_pair_state(to_vec3(batch.get(ContactColumn::d, k)), v[i], v[j], omega[i],
-                                                           omega[j], radius[i], radius[j], mass[i], mass[j], dt);
-            const ContactForce f = Law::evaluate(state, params, h);
-            out = {f.force_on_i, f.torque_on_i, f.torque_on_j};
-        }
+        h.tangential_spring = to_vec3(batch.get(column::tangential_spring{}, k));
+        h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
+        out.force_on_first = to_vec3(batch.get(column::force_on_i{}, k));
+        out.torque_on_first = to_vec3(batch.get(column::torque_on_i{}, k));
+        out.torque_on_second = to_vec3(batch.get(column::torque_on_j{}, k));
         h.touching = true;
         if (liquid == nullptr) continue;
         if (h.wet) {
-            bridges.add(p, batch.get(ContactColumn::d, k), radius[first[p]], radius[second[p]], h.bridge_volume());
+            bridges.add(p, batch.get(column::d{}, k), radius[first[p]], radius[second[p]], h.bridge_volume());
         } else if (!h.formed_dry) {
             ev[p] = BridgeEvent::form;
         }
@@ -192,10 +181,10 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     evaluate_bridges(bridges, *liquid);
     for (std::size_t k = 0; k < bridges.size(); ++k) {
         const std::uint32_t p = bridges.tag[k];
-        if (bridges.at(BridgeColumn::ruptures, k) != 0.0)
+        if (bridges.get(column::ruptures{}, k) != 0.0)
             ev[p] = BridgeEvent::rupture;
         else
-            res[p].force_on_first += to_vec3(bridges.get(BridgeColumn::force_on_first, k));
+            res[p].force_on_first += to_vec3(bridges.get(column::force_on_first{}, k));
     }
 }
 

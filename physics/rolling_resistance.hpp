@@ -40,7 +40,6 @@
 // doi:10.1016/j.powtec.2010.09.030 (the spring: model type C; the constant torque: model
 // type A); LIGGGHTS rolling_friction epsd2 and cdt.
 #include "core/lanes.hpp"
-#include "core/vec3.hpp"
 #include "physics/material.hpp"
 
 #include <cmath>
@@ -79,17 +78,6 @@ template <bool Damped = true>
     const Lane3<double> capped = (limit / std::sqrt(f2)) * f;
     spring = select(sliding, (-1.0 / stiffness) * capped, spring);
     return select(sliding, capped, f);
-}
-
-/// The same on Vec3 (single contacts).
-template <bool Damped = true>
-[[nodiscard]] inline Vec3 limited_spring(const Vec3& n, const Vec3& rate, double stiffness, double damping,
-                                         double limit, double dt, Vec3& spring) noexcept
-{
-    Lane3<double> xi = to_lane(spring);
-    const Lane3<double> f = limited_spring<Damped>(to_lane(n), to_lane(rate), stiffness, damping, limit, dt, xi);
-    spring = to_vec3(xi);
-    return to_vec3(f);
 }
 
 /// The run-time rolling model as a compile-time constant: calls f(tag) with
@@ -135,20 +123,6 @@ struct RollingResistance {
             const double k_r = 2.25 * normal_stiffness * mu_r * mu_r * r_eff * r_eff;
             return limited_spring<false>(normal, omega_r, k_r, 0.0, limit, dt, spring);
         }
-    }
-
-    /// The same on Vec3, the model chosen at run time (single contacts).
-    [[nodiscard]] static Vec3 torque(RollingModel model, const Vec3& normal, const Vec3& omega_rel, double r_eff,
-                                     double normal_stiffness, double normal_force, double mu_r, double dt,
-                                     Vec3& spring) noexcept
-    {
-        Lane3<double> xi = to_lane(spring);
-        const Lane3<double> m = with_rolling_model(model, [&](auto rolling) {
-            return torque<decltype(rolling)::value>(to_lane(normal), to_lane(omega_rel), r_eff, normal_stiffness,
-                                                    normal_force, mu_r, dt, xi);
-        });
-        spring = to_vec3(xi);
-        return to_vec3(m);
     }
 };
 

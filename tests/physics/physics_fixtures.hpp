@@ -1,7 +1,7 @@
 #pragma once
 // Shared set-up for the law-level physics tests: the paper's glass beads and a tiny velocity
 // Verlet driver for one or two spheres and a few walls, using only the production pieces
-// (ParticleStore, core/integrator.hpp, make_sphere_pair_state, Law::evaluate, add_wall_forces).
+// (ParticleStore, core/integrator.hpp, sphere_pair_state, evaluate_contact, add_wall_forces).
 #include "core/contact_history.hpp"
 #include "core/integrator.hpp"
 #include "core/particle_store.hpp"
@@ -64,17 +64,18 @@ struct MiniSim {
         reset_forces_to_gravity(store, gravity);
         pair_force = ContactForce{};
         if (store.num_owned() == 2) {
-            const PairState s = make_sphere_pair_state(store.x[0] - store.x[1], store.v[0], store.v[1], store.omega[0],
-                                                       store.omega[1], store.radius[0], store.radius[1], store.mass[0],
-                                                       store.mass[1], dt);
+            const PairState s =
+                sphere_pair_state(to_lane(Vec3(store.x[0] - store.x[1])), to_lane(Vec3(store.v[0] - store.v[1])),
+                                  to_lane(store.omega[0]), to_lane(store.omega[1]), store.radius[0], store.radius[1],
+                                  store.mass[0], store.mass[1]);
             pair_overlap = s.overlap;
             if (s.overlap > 0.0) {
-                pair_force = Law::evaluate(s, pair_params, pair_history);
+                pair_force = evaluate_contact<Law>(s, pair_params, dt, pair_history);
                 pair_history.touching = true;
-                store.force[0] += pair_force.force_on_i;
-                store.force[1] -= pair_force.force_on_i;
-                store.torque[0] += pair_force.torque_on_i;
-                store.torque[1] += pair_force.torque_on_j;
+                store.force[0] += to_vec3(pair_force.force_on_i);
+                store.force[1] -= to_vec3(pair_force.force_on_i);
+                store.torque[0] += to_vec3(pair_force.torque_on_i);
+                store.torque[1] += to_vec3(pair_force.torque_on_j);
             } else {
                 pair_history = ContactHistory{};
             }

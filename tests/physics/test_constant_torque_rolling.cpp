@@ -36,22 +36,21 @@ LinearSpringDashpot::Params linear_wall_params(const Material& m)
 PairState resting_pair(const Vec3& omega_rel)
 {
     PairState s;
-    s.normal = Vec3::UnitZ();
+    s.normal = {0.0, 0.0, 1.0};
     s.overlap = 2e-6;
-    s.v_contact = Vec3::Zero();
-    s.omega_rel = omega_rel;
+    s.v_contact = {0.0, 0.0, 0.0};
+    s.omega_rel = to_lane(omega_rel);
     s.r_eff = 0.5 * k_radius;
     s.m_eff = 0.5 * sphere_mass();
     s.branch_i = s.branch_j = k_radius - 0.5 * s.overlap;
-    s.dt = k_dt;
     return s;
 }
 
 // The rolling part of a contact's torque on i: torque_on_i = M_r + (-b_i n) x F_t.
 Vec3 rolling_torque(const ContactForce& f, const PairState& s)
 {
-    const Vec3 f_t = tangential_part(f.force_on_i, s.normal);
-    return f.torque_on_i - (-s.branch_i * s.normal).cross(f_t);
+    const Vec3 n = to_vec3(s.normal), f_t = tangential_part(to_vec3(f.force_on_i), n);
+    return to_vec3(f.torque_on_i) - (-s.branch_i * n).cross(f_t);
 }
 
 // A sphere at its static overlap on the plane z = 0 (gravity -z), moving along +x and spinning
@@ -100,9 +99,9 @@ RollingRun roll(MiniSim<Law>& sim, double mu_r, double t1, double t2)
         // the wall contact evaluated once more, on a copy of its history, to read its rolling torque
         WallHistory h = sim.store.wall_history[0][0];
         PairState s;
-        REQUIRE(wall_pair_state(sim.store, 0, sim.walls[0], sim.dt, h, s));
-        const ContactForce f = Law::evaluate(s, sim.wall_params, h);
-        const Vec3 m_r = rolling_torque(f, s), omega_r = tangential_part(s.omega_rel, s.normal);
+        REQUIRE(wall_pair_state(sim.store, 0, sim.walls[0], h, s));
+        const ContactForce f = evaluate_contact<Law>(s, sim.wall_params, sim.dt, h);
+        const Vec3 m_r = rolling_torque(f, s), omega_r = to_vec3(tangential_part(s.omega_rel, s.normal));
         const double limit = mu_r * s.r_eff * f.normal_force;
         out.worst_magnitude = std::max(out.worst_magnitude, std::abs(m_r.norm() / limit - 1.0));
         out.worst_direction =
@@ -125,20 +124,20 @@ TEST_CASE("The constant-torque law gives mu_r R* F_n against omega_r, zero at om
         ContactHistory h;
         h.rolling_spring = Vec3(1e-3, 0.0, 0.0);  // left from an earlier law: cleared, never used
         const PairState s = resting_pair(Vec3(3.0, -4.0, 7.0));  // z is twisting, not rolling
-        const ContactForce f = Law::evaluate(s, params, h);
+        const ContactForce f = evaluate_contact<Law>(s, params, k_dt, h);
         REQUIRE(f.normal_force > 0.0);
-        const Vec3 omega_r(3.0, -4.0, 0.0);
+        const Vec3 omega_r(3.0, -4.0, 0.0), torque_on_i = to_vec3(f.torque_on_i);
         // no sliding force (v_contact = 0, no spring), so the torque on i is the rolling torque
-        CHECK(tangential_part(f.force_on_i, s.normal).norm() == 0.0);
-        CHECK_THAT(f.torque_on_i.norm(), WithinRel(mu_r * s.r_eff * f.normal_force, 1e-14));
-        CHECK_THAT(f.torque_on_i.dot(omega_r) / (f.torque_on_i.norm() * omega_r.norm()), WithinAbs(-1.0, 1e-14));
-        CHECK(f.torque_on_j == -f.torque_on_i);
+        CHECK(to_vec3(tangential_part(f.force_on_i, s.normal)).norm() == 0.0);
+        CHECK_THAT(torque_on_i.norm(), WithinRel(mu_r * s.r_eff * f.normal_force, 1e-14));
+        CHECK_THAT(torque_on_i.dot(omega_r) / (torque_on_i.norm() * omega_r.norm()), WithinAbs(-1.0, 1e-14));
+        CHECK(to_vec3(f.torque_on_j) == -torque_on_i);
         CHECK(h.rolling_spring == Vec3::Zero());
 
         // twisting only: no rolling, no torque
         ContactHistory h2;
-        const ContactForce g = Law::evaluate(resting_pair(Vec3(0.0, 0.0, 7.0)), params, h2);
-        CHECK(g.torque_on_i == Vec3::Zero());
+        const ContactForce g = evaluate_contact<Law>(resting_pair(Vec3(0.0, 0.0, 7.0)), params, k_dt, h2);
+        CHECK(to_vec3(g.torque_on_i) == Vec3::Zero());
         CHECK(h2.rolling_spring == Vec3::Zero());
     };
     SECTION("Hertz-Mindlin") { check(HertzMindlin{}, make_params(m, m)); }

@@ -21,15 +21,14 @@ namespace {
 PairState touching_pair(double delta, const Vec3& v_contact, const Vec3& normal = Vec3::UnitZ())
 {
     PairState s;
-    s.normal = normal;
+    s.normal = to_lane(normal);
     s.overlap = delta;
-    s.v_contact = v_contact;
-    s.omega_rel = Vec3::Zero();
+    s.v_contact = to_lane(v_contact);
+    s.omega_rel = {0.0, 0.0, 0.0};
     s.r_eff = 0.5 * k_radius;
     s.m_eff = 0.5 * sphere_mass();
     s.branch_i = k_radius - 0.5 * delta;
     s.branch_j = k_radius - 0.5 * delta;
-    s.dt = k_dt;
     return s;
 }
 
@@ -42,7 +41,10 @@ double hertz_normal_stiffness(const HertzMindlin::Params& p, const PairState& s)
     return 2.0 * p.e_eff * std::sqrt(s.r_eff * s.overlap);
 }
 
-Vec3 tangential_force(const ContactForce& f, const Vec3& n) { return tangential_part(f.force_on_i, n); }
+Vec3 tangential_force(const ContactForce& f, const Lane3<double>& n)
+{
+    return to_vec3(tangential_part(f.force_on_i, n));
+}
 
 }  // namespace
 
@@ -59,11 +61,11 @@ TEST_CASE("A static Hertz contact pushes with 4/3 E* sqrt(R*) delta^(3/2)", "[ph
     const auto p = make_params(glass(0.9), glass(0.9));
     const PairState s = touching_pair(2e-6, Vec3::Zero());
     ContactHistory h;
-    const ContactForce f = HertzMindlin::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
     const double expected = 4.0 / 3.0 * p.e_eff * std::sqrt(s.r_eff) * std::pow(s.overlap, 1.5);
     CHECK_THAT(f.normal_force, WithinRel(expected, 1e-12));
-    CHECK_THAT(f.force_on_i.z(), WithinRel(expected, 1e-12));
-    CHECK(f.torque_on_i.norm() == 0.0);
+    CHECK_THAT(f.force_on_i.z, WithinRel(expected, 1e-12));
+    CHECK(to_vec3(f.torque_on_i).norm() == 0.0);
 }
 
 TEST_CASE("A receding contact whose damping exceeds its elastic force exerts no pull", "[physics]")
@@ -71,9 +73,9 @@ TEST_CASE("A receding contact whose damping exceeds its elastic force exerts no 
     const auto p = make_params(glass(0.3), glass(0.3));
     const PairState s = touching_pair(1e-9, Vec3(0.0, 0.0, 1.0));  // tiny overlap, separating fast
     ContactHistory h;
-    const ContactForce f = HertzMindlin::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
     CHECK(f.normal_force == 0.0);
-    CHECK(f.force_on_i.norm() == 0.0);
+    CHECK(to_vec3(f.force_on_i).norm() == 0.0);
 }
 
 TEST_CASE("A sliding Hertz contact is capped at mu F_n and its spring is truncated to carry the cap", "[physics]")
@@ -83,7 +85,7 @@ TEST_CASE("A sliding Hertz contact is capped at mu F_n and its spring is truncat
     const PairState s = touching_pair(2e-6, Vec3(0.02, 0.01, 0.0));
     ContactHistory h;
     h.tangential_spring = Vec3(3e-5, 1e-5, 0.0);  // far beyond the sliding limit
-    const ContactForce f = HertzMindlin::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
     const Vec3 f_t = tangential_force(f, s.normal);
     const double s_t = hertz_tangential_stiffness(p, s);
     REQUIRE(f.normal_force > 0.0);
@@ -91,10 +93,11 @@ TEST_CASE("A sliding Hertz contact is capped at mu F_n and its spring is truncat
     CHECK_THAT(f_t.norm(), WithinRel(mu * f.normal_force, 1e-12));
     // the spring alone now carries the capped force
     CHECK_THAT((-s_t * h.tangential_spring - f_t).norm(), WithinAbs(0.0, 1e-12 * f_t.norm()));
-    CHECK_THAT(h.tangential_spring.dot(s.normal), WithinAbs(0.0, 1e-20));
+    CHECK_THAT(h.tangential_spring.dot(to_vec3(s.normal)), WithinAbs(0.0, 1e-20));
     // the truncated spring keeps the direction of the trial force (spring + damping)
-    const Vec3 trial = -s_t * (Vec3(3e-5, 1e-5, 0.0) + s.dt * s.v_contact) -
-                       p.damping_factor * std::sqrt(s.m_eff * s_t) * s.v_contact;
+    const Vec3 v_contact = to_vec3(s.v_contact);
+    const Vec3 trial = -s_t * (Vec3(3e-5, 1e-5, 0.0) + k_dt * v_contact) -
+                       p.damping_factor * std::sqrt(s.m_eff * s_t) * v_contact;
     CHECK_THAT(f_t.normalized().dot(trial.normalized()), WithinRel(1.0, 1e-12));
 }
 
@@ -105,7 +108,7 @@ TEST_CASE("A sliding linear contact is capped at mu F_n and its spring is trunca
     const PairState s = touching_pair(2e-6, Vec3(-0.05, 0.0, -0.01));
     ContactHistory h;
     h.tangential_spring = Vec3(-1e-4, 2e-5, 0.0);
-    const ContactForce f = LinearSpringDashpot::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<LinearSpringDashpot>(s, p, k_dt, h);
     const Vec3 f_t = tangential_force(f, s.normal);
     REQUIRE(f.normal_force > p.normal_stiffness * s.overlap);  // approaching: damping adds
     CHECK(f_t.norm() <= mu * f.normal_force * (1.0 + 1e-12));
@@ -119,12 +122,12 @@ TEST_CASE("A sticking contact's spring grows by v_t dt and pushes back with -S_t
     const PairState s = touching_pair(2e-6, Vec3(1e-3, 0.0, 0.0));
     ContactHistory h;
     h.tangential_spring = Vec3(1e-9, 0.0, 0.0);
-    const ContactForce f = HertzMindlin::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
     const double s_t = hertz_tangential_stiffness(p, s);
     CHECK_THAT(h.tangential_spring.x(), WithinRel(1e-9 + 1e-3 * k_dt, 1e-12));
     const double expected = -s_t * h.tangential_spring.x() - p.damping_factor * std::sqrt(s.m_eff * s_t) * 1e-3;
-    CHECK_THAT(f.force_on_i.x(), WithinRel(expected, 1e-12));
-    CHECK(std::abs(f.force_on_i.x()) < p.friction * f.normal_force);
+    CHECK_THAT(f.force_on_i.x, WithinRel(expected, 1e-12));
+    CHECK(std::abs(f.force_on_i.x) < p.friction * f.normal_force);
 }
 
 TEST_CASE("Both springs are turned into the new contact plane, keeping their length, when the normal rotates", "[physics]")
@@ -148,10 +151,10 @@ TEST_CASE("Both springs are turned into the new contact plane, keeping their len
         ContactHistory h;
         h.tangential_spring = spring;
         h.rolling_spring = rolling;
-        const ContactForce f = HertzMindlin::evaluate(s, p, h);
+        const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
         check_springs(h);
         // still sticking: the force is the turned spring's
-        const Vec3 f_t = tangential_force(f, n_new);
+        const Vec3 f_t = tangential_force(f, to_lane(n_new));
         CHECK_THAT((f_t + hertz_tangential_stiffness(p, s) * h.tangential_spring).norm(), WithinAbs(0.0, 1e-12 * f_t.norm()));
     }
     SECTION("linear spring-dashpot")
@@ -161,9 +164,9 @@ TEST_CASE("Both springs are turned into the new contact plane, keeping their len
         ContactHistory h;
         h.tangential_spring = spring;
         h.rolling_spring = rolling;
-        const ContactForce f = LinearSpringDashpot::evaluate(s, p, h);
+        const ContactForce f = evaluate_contact<LinearSpringDashpot>(s, p, k_dt, h);
         check_springs(h);
-        const Vec3 f_t = tangential_force(f, n_new);
+        const Vec3 f_t = tangential_force(f, to_lane(n_new));
         CHECK_THAT((f_t + p.tangential_stiffness * h.tangential_spring).norm(), WithinAbs(0.0, 1e-12 * f_t.norm()));
     }
 }
@@ -173,17 +176,17 @@ TEST_CASE("The rolling torque is limited to mu_r R* F_n and its spring truncated
     const double mu_r = 0.05;
     const auto p = make_params(glass(0.9, 0.3, mu_r), glass(0.9, 0.3, mu_r));
     PairState s = touching_pair(2e-6, Vec3::Zero());
-    s.omega_rel = Vec3(5.0, -2.0, 7.0);  // the normal part (z) is twisting, not rolling
+    s.omega_rel = {5.0, -2.0, 7.0};  // the normal part (z) is twisting, not rolling
     ContactHistory h;
     h.rolling_spring = Vec3(0.1, 0.0, 0.0);
-    const ContactForce f = HertzMindlin::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<HertzMindlin>(s, p, k_dt, h);
     const double limit = mu_r * s.r_eff * f.normal_force;
     const double k_r = 2.25 * hertz_normal_stiffness(p, s) * mu_r * mu_r * s.r_eff * s.r_eff;
     // no sliding force, so the whole torque on i is the rolling torque
     CHECK(tangential_force(f, s.normal).norm() == 0.0);
-    CHECK_THAT(f.torque_on_i.norm(), WithinRel(limit, 1e-12));
-    CHECK_THAT((f.torque_on_i + k_r * h.rolling_spring).norm(), WithinAbs(0.0, 1e-12 * limit));
-    CHECK(f.torque_on_j == -f.torque_on_i);
+    CHECK_THAT(to_vec3(f.torque_on_i).norm(), WithinRel(limit, 1e-12));
+    CHECK_THAT((to_vec3(f.torque_on_i) + k_r * h.rolling_spring).norm(), WithinAbs(0.0, 1e-12 * limit));
+    CHECK(to_vec3(f.torque_on_j) == -to_vec3(f.torque_on_i));
     CHECK(h.rolling_spring.z() == 0.0);
 }
 
@@ -192,33 +195,36 @@ TEST_CASE("Below its limit the rolling spring grows by the rolling part of omega
     const double mu_r = 0.05;
     const auto p = make_params(glass(0.9, 0.3, mu_r), glass(0.9, 0.3, mu_r), 0.5 * sphere_mass());
     PairState s = touching_pair(2e-6, Vec3::Zero());
-    s.omega_rel = Vec3(1.0, 0.0, 40.0);
+    s.omega_rel = {1.0, 0.0, 40.0};
     ContactHistory h;
-    const ContactForce f = LinearSpringDashpot::evaluate(s, p, h);
+    const ContactForce f = evaluate_contact<LinearSpringDashpot>(s, p, k_dt, h);
     CHECK_THAT(h.rolling_spring.x(), WithinRel(1.0 * k_dt, 1e-14));
     CHECK(h.rolling_spring.z() == 0.0);
     const double k_r = 2.25 * p.normal_stiffness * mu_r * mu_r * s.r_eff * s.r_eff;
-    CHECK_THAT(f.torque_on_i.x(), WithinRel(-k_r * k_dt, 1e-12));
+    CHECK_THAT(f.torque_on_i.x, WithinRel(-k_r * k_dt, 1e-12));
 }
 
 TEST_CASE("A sphere pair's contact forces and torques conserve linear and angular momentum", "[physics]")
 {
     const Vec3 x_i(1e-4, 2e-4, 2.3e-3), x_j(-2e-4, 1e-4, -1e-4);
     const double r_i = 1.25e-3, r_j = 1.3e-3;
-    const PairState s = make_sphere_pair_state(x_i - x_j, Vec3(0.1, -0.2, -0.3), Vec3(-0.05, 0.1, 0.2),
-                                               Vec3(30.0, -10.0, 5.0), Vec3(-20.0, 15.0, 2.0), r_i, r_j,
-                                               sphere_mass(r_i), sphere_mass(r_j), k_dt);
+    const Vec3 v_i(0.1, -0.2, -0.3), v_j(-0.05, 0.1, 0.2);
+    const PairState s = sphere_pair_state(to_lane(Vec3(x_i - x_j)), to_lane(Vec3(v_i - v_j)),
+                                          to_lane(Vec3(30.0, -10.0, 5.0)), to_lane(Vec3(-20.0, 15.0, 2.0)), r_i, r_j,
+                                          sphere_mass(r_i), sphere_mass(r_j));
     REQUIRE(s.overlap > 0.0);
     auto check = [&](const ContactForce& f) {
         // angular momentum about the origin: x_i x F + T_i + x_j x (-F) + T_j = 0
-        const Vec3 total = x_i.cross(f.force_on_i) + f.torque_on_i - x_j.cross(f.force_on_i) + f.torque_on_j;
-        CHECK_THAT(total.norm(), WithinAbs(0.0, 1e-12 * f.force_on_i.norm() * k_radius));
+        const Vec3 force = to_vec3(f.force_on_i);
+        const Vec3 total = x_i.cross(force) + to_vec3(f.torque_on_i) - x_j.cross(force) + to_vec3(f.torque_on_j);
+        CHECK_THAT(total.norm(), WithinAbs(0.0, 1e-12 * force.norm() * k_radius));
         CHECK(tangential_force(f, s.normal).norm() > 0.0);
     };
     ContactHistory h1, h2;
     h1.tangential_spring = h2.tangential_spring = Vec3(1e-8, -2e-8, 0.0);
-    check(HertzMindlin::evaluate(s, make_params(glass(0.7, 0.3, 0.1), glass(0.7, 0.3, 0.1)), h1));
-    check(LinearSpringDashpot::evaluate(s, make_params(glass(0.7, 0.3, 0.1), glass(0.7, 0.3, 0.1), 1e-5), h2));
+    check(evaluate_contact<HertzMindlin>(s, make_params(glass(0.7, 0.3, 0.1), glass(0.7, 0.3, 0.1)), k_dt, h1));
+    check(evaluate_contact<LinearSpringDashpot>(s, make_params(glass(0.7, 0.3, 0.1), glass(0.7, 0.3, 0.1), 1e-5),
+                                                k_dt, h2));
 }
 
 TEST_CASE("Pair parameters take the mean for particle pairs and the wall's friction for wall pairs", "[physics]")
