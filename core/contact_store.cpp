@@ -20,13 +20,13 @@ std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
     return static_cast<std::size_t>(mix64(k.first * 0x9e3779b97f4a7c15ULL ^ k.second));
 }
 
-void ContactStore::save_live(const ParticleStore& store, const NeighborList& list)
+void ContactStore::save_engaged(const ParticleStore& store, const NeighborList& list)
 {
     saved_.clear();
     keys_.resize(list.num_pairs());
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         keys_[p] = key_of(p, store, list);
-        if (histories_[p].alive()) saved_[keys_[p]] = histories_[p];
+        if (histories_[p].engaged()) saved_[keys_[p]] = histories_[p];
     }
 }
 
@@ -34,7 +34,7 @@ std::vector<HistoryRecord> ContactStore::records_of(std::size_t i, const Neighbo
 {
     std::vector<HistoryRecord> out;
     for (const Incidence* e = list.incident_begin(i); e != list.incident_end(i); ++e)
-        if (histories_[e->pair].alive()) out.push_back({keys_[e->pair], histories_[e->pair]});
+        if (histories_[e->pair].engaged()) out.push_back({keys_[e->pair], histories_[e->pair]});
     return out;
 }
 
@@ -72,11 +72,11 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
     return saved_bridges - listed_bridges;
 }
 
-std::vector<HistoryRecord> ContactStore::live_owned(const ParticleStore& store, const NeighborList& list) const
+std::vector<HistoryRecord> ContactStore::engaged_owned(const ParticleStore& store, const NeighborList& list) const
 {
     std::vector<HistoryRecord> out;
     for (std::size_t p = 0; p < list.num_pairs(); ++p)
-        if (histories_[p].alive() && !store.is_ghost(list.first[p])) out.push_back({key_of(p, store, list), histories_[p]});
+        if (histories_[p].engaged() && !store.is_ghost(list.first[p])) out.push_back({key_of(p, store, list), histories_[p]});
     return out;
 }
 

@@ -3,8 +3,8 @@
 // (histories()[p] belongs to pair p of the last build), and its hand-over across a rebuild, keyed
 // by the canonical pair (lower global id first), so a contact keeps its springs and its bridge
 // whatever the particles' local indices, ranks and list positions become:
-//   save_live(store, list)        before the rebuild: every live contact (touching or bridged) by key
-//   records_of(i, list)           the live contacts of owned particle i, to travel with it
+//   save_engaged(store, list)        before the rebuild: every engaged contact (ContactHistory::engaged) by key
+//   records_of(i, list)           the engaged contacts of owned particle i, to travel with it
 //   adopt(records)                those that arrived with particles from other ranks
 //   bridged_pairs(store)          the local index pairs of the saved bridges whose two ends are here
 //   take_back(store, list)        after the new list is built: each listed pair takes its history
@@ -42,10 +42,10 @@ public:
     [[nodiscard]] std::vector<ContactHistory>& histories() noexcept { return histories_; }
     [[nodiscard]] const std::vector<ContactHistory>& histories() const noexcept { return histories_; }
 
-    /// Before a rebuild: keeps the history of every live contact of the list, by key (replacing
+    /// Before a rebuild: keeps the history of every engaged contact of the list, by key (replacing
     /// whatever was saved).
-    void save_live(const ParticleStore& store, const NeighborList& list);
-    /// The live contacts of particle i of the list save_live() saw, to travel with it (also after
+    void save_engaged(const ParticleStore& store, const NeighborList& list);
+    /// The engaged contacts of particle i of the list save_engaged() saw, to travel with it (also after
     /// the ghosts have been removed from the store).
     [[nodiscard]] std::vector<HistoryRecord> records_of(std::size_t i, const NeighborList& list) const;
     /// Forgets every saved history.
@@ -58,12 +58,12 @@ public:
     /// After the list was built: every pair takes its saved history (a new pair: none). Returns
     /// how many saved bridges with an owned end found no pair (their liquid would be lost: 0).
     std::size_t take_back(const ParticleStore& store, const NeighborList& list);
-    /// The live contacts whose lower-gid particle is owned (each contact once over the ranks).
-    [[nodiscard]] std::vector<HistoryRecord> live_owned(const ParticleStore& store, const NeighborList& list) const;
+    /// The engaged contacts whose lower-gid particle is owned (each contact once over the ranks).
+    [[nodiscard]] std::vector<HistoryRecord> engaged_owned(const ParticleStore& store, const NeighborList& list) const;
 
 private:
     std::vector<ContactHistory> histories_;
-    std::vector<PairKey> keys_;  // of the pairs of the list save_live() saw (valid after its ghosts are gone)
+    std::vector<PairKey> keys_;  // of the pairs of the list save_engaged() saw (valid after its ghosts are gone)
     std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_;
 };
 

@@ -174,8 +174,8 @@ void Simulation::compute_forces()
 void Simulation::rebuild(bool repartition)
 {
     ++rebuilds_;
-    // 1. keep the history of every live contact, keyed by its ids
-    contacts_.save_live(store_, list_);
+    // 1. keep the history of every engaged contact, keyed by its ids
+    contacts_.save_engaged(store_, list_);
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
     if (repartition) {
@@ -187,7 +187,7 @@ void Simulation::rebuild(bool repartition)
     std::vector<int> dest(store_.num_owned());
     for (std::size_t i = 0; i < store_.num_owned(); ++i) dest[i] = cell_owner_[grid_.cell_of(store_.x[i])];
 
-    // 3. migrate, each particle with the histories of its live contacts
+    // 3. migrate, each particle with the histories of its engaged contacts
     store_.clear_ghosts();
     const auto sent = static_cast<std::int64_t>(parallel::migrate_with_records<HistoryRecord>(
         store_, dest, on_migrate, comm_, [this](std::size_t i) { return contacts_.records_of(i, list_); },
@@ -512,7 +512,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.initial_id_checksum = census_.id_checksum;
     out.particles = store_;
     out.particles.clear_ghosts();
-    for (const HistoryRecord& r : contacts_.live_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
+    for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
     return out;
 }
 
@@ -538,19 +538,19 @@ std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
 
 std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
 {
-    const bool have_forces = pair_results_.active.size() == list_.num_pairs();  // not before the first step of a restart
+    const bool have_forces = pair_results_.exerts_force.size() == list_.num_pairs();  // not before the first step of a restart
     std::vector<io::SnapshotContact> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
         const ContactHistory& h = contacts_.histories()[p];
         const std::uint32_t i = list_.first[p], j = list_.second[p];
-        if (!h.alive() || store_.is_ghost(i)) continue;
+        if (!h.engaged() || store_.is_ghost(i)) continue;
         const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);
         const double dist = d.norm();
         io::SnapshotContact c;
         c.first = store_.gid[i];
         c.second = store_.gid[j];
         c.overlap = store_.radius[i] + store_.radius[j] - dist;
-        c.normal_force = have_forces && pair_results_.active[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
+        c.normal_force = have_forces && pair_results_.exerts_force[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
         c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
         out.push_back(c);
     }
