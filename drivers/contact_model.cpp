@@ -1,5 +1,6 @@
 #include "drivers/contact_model.hpp"
 
+#include "core/solid_sphere.hpp"
 #include "io/errors.hpp"
 
 #include <stdexcept>
@@ -34,7 +35,7 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
         // The linear law's collision time refers to two particles of the case radius (m* = m/2)
         // and, for walls, to one particle against an immovable wall (m* = m).
         const double r = spec.particle.radius;
-        const double m = spec.particle.density * 4.0 / 3.0 * k_pi * r * r * r;
+        const double m = solid_sphere_mass(spec.particle.density, r);
         return ContactModelOf<physics::LinearSpringDashpot>{
             physics::make_params(particle, particle, 0.5 * m),
             physics::make_params(particle, wall, m, physics::PairKind::particle_wall)};

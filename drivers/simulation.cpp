@@ -2,6 +2,7 @@
 
 #include "core/integrator.hpp"
 #include "core/keyed_random.hpp"
+#include "core/solid_sphere.hpp"
 #include "drivers/scenario.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
@@ -65,9 +66,9 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
         const Vec3 x = grid_.wrap(p.x);
         if (cell_owner_[grid_.cell_of(x)] != me) continue;
         const double volume = sphere_volume(p.radius);
-        const double m = density * volume;
+        const double m = solid_sphere_mass(density, p.radius);
         const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : spec_.liquid.initial_film_fraction * volume);
-        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, 0.4 * m * p.radius * p.radius, film);
+        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, solid_sphere_inertia(m, p.radius), film);
     }
     census_ = parallel::take_census(store_, comm_);
     rebuild(false);

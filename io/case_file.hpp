@@ -1,8 +1,8 @@
 #pragma once
 // Reading a case file (TOML) into a typed SimulationSpec.
 //
-// Every key the file may contain is listed once, in the key table of case_file.cpp; case_keys()
-// returns that list. load_case() refuses, with a one-line CaseError that names the key (or says
+// Every key the file may contain is listed once, in the key table of io/case_keys.cpp (type,
+// allowed values, unit, meaning); case_keys() returns that list. load_case() refuses, with a one-line CaseError that names the key (or says
 // that the file holds no keys at all):
 // unknown keys (with a "did you mean" hint), wrong types, impossible values, unknown enum strings,
 // TOML syntax errors (with the line), a missing file, and a time step too large for the contact law.
@@ -42,7 +42,7 @@ std::string rolling_model_name(RollingModel model);
 double rayleigh_time(const ParticleSpec& particle);
 
 /// Collision time of the linear law for two particles of the case radius, s: material.collision_time
-/// when it is > 0, otherwise pi sqrt(m* / k_n) with m* = m / 2 (m = rho 4/3 pi r^3).
+/// when it is > 0, otherwise pi sqrt(m* / k_n) with m* = m / 2 (m: core/solid_sphere.hpp).
 double linear_collision_time(const ParticleSpec& particle);
 
 /// `file` resolved against spec.case_dir unless it is absolute (e.g. for init.csv_file).

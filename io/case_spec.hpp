@@ -2,6 +2,10 @@
 // The typed content of a case file. io/case_file.cpp fills it from TOML (key names in the
 // comments, e.g. `time.dt`) and refuses unknown keys, wrong types and impossible values;
 // drivers/ turns it into physics parameters. Units: SI, angles in degrees in the file.
+//
+// The initialisers below are the keys' defaults, the only place they are written: the key table
+// (io/case_keys.cpp: type, allowed values, unit and meaning of every key) reads them back from a
+// default-constructed SimulationSpec for `wetdem --print-keys markdown` and the README.
 #include "core/vec3.hpp"
 
 #include <array>

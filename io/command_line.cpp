@@ -1,6 +1,7 @@
 #include "io/command_line.hpp"
 
 #include "core/build_info.hpp"
+#include "io/case_keys_markdown.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +35,16 @@ std::optional<CommandLine> parse_command_line(int argc, char** argv, int rank, i
         ->type_name("FILE")
         ->check(CLI::ExistingFile);
     app.add_flag("--profile", cl.profile, "print a timing breakdown at the end");
+    // like --version: prints (on rank 0) and ends the parse with CLI11's "success" exit
+    app.add_option_function<std::string>(
+           "--print-keys",
+           [rank](const std::string&) {
+               if (rank == 0) std::cout << case_keys_markdown() << std::flush;
+               throw CLI::Success();
+           },
+           "print every case key (type, allowed values, default, unit, meaning) as a Markdown table, then exit")
+        ->type_name("markdown")
+        ->check(CLI::IsMember({"markdown"}));
     app.set_version_flag("--version", build_description(), "print the version and the git commit of this build, then exit");
 
     try {

@@ -3,6 +3,7 @@
 //   wetdem CASE.toml [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
 //   wetdem --restart CHECKPOINT.h5 [--set key=value]... [--out DIR] [--end-time SECONDS] [--profile]
 //   wetdem --version
+//   wetdem --print-keys markdown
 #include <optional>
 #include <string>
 #include <vector>

@@ -3,12 +3,10 @@
 //
 //   E* = 1 / ((1 - nu_1^2)/E_1 + (1 - nu_2^2)/E_2)                       effective Young's modulus, Pa
 //   G* = 1 / (2 (2 - nu_1)(1 + nu_1)/E_1 + 2 (2 - nu_2)(1 + nu_2)/E_2)   effective shear modulus, Pa
-//   t_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766),  G = E / (2 (1 + nu))   Rayleigh time, s
 //
 // Refs: K. L. Johnson, Contact Mechanics (1985), ch. 4 and 7 (E*, G*; G* as used by
-// Di Renzo & Di Maio, Chem. Eng. Sci. 59 (2004) 525, doi:10.1016/j.ces.2003.09.037);
-// Rayleigh time as in Li, Xu & Thornton, Powder Technol. 160 (2005) 219,
-// doi:10.1016/j.powtec.2005.09.002. Units: SI.
+// Di Renzo & Di Maio, Chem. Eng. Sci. 59 (2004) 525, doi:10.1016/j.ces.2003.09.037). Units: SI.
+// The Rayleigh time of a particle, mass and moment of inertia are in core/solid_sphere.hpp.
 #include <cmath>
 #include <stdexcept>
 
@@ -49,15 +47,6 @@ enum class PairKind { particle_particle, particle_wall };
 {
     return 1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus +
                   2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
-}
-
-/// Rayleigh time of a sphere of radius r (m), density rho (kg/m^3), Young's modulus E (Pa) and
-/// Poisson ratio nu, s. The usual upper bound for a stable time step is a fraction (0.1-0.3) of it.
-[[nodiscard]] inline double rayleigh_time(double r, double rho, double youngs_modulus, double poisson_ratio) noexcept
-{
-    const double pi = 3.14159265358979323846;
-    const double shear_modulus = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
-    return pi * r * std::sqrt(rho / shear_modulus) / (0.1631 * poisson_ratio + 0.8766);
 }
 
 /// Rolling law of a pair: the wall's (b's) for particle-wall pairs; particle pairs need one law.

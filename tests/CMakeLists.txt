@@ -356,3 +356,18 @@ set_tests_properties(soak_quick PROPERTIES
 # ==============================================================================================
 # END issue #13 point 8
 # ==============================================================================================
+
+# ==============================================================================================
+# BEGIN issue #14 item 7: the README's table of case keys is the key table's (a few seconds)
+# ==============================================================================================
+# README.md's table between "<!-- BEGIN case keys" and "<!-- END case keys -->" must be what
+# `wetdem --print-keys markdown` prints; after a change to io/case_keys.cpp rewrite it with
+#   tests/docs/readme_case_keys.py --wetdem build/wetdem --write
+add_test(NAME docs_case_keys
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_case_keys.py --wetdem $<TARGET_FILE:wetdem>
+                 --readme ${PROJECT_SOURCE_DIR}/README.md --check)
+set_tests_properties(docs_case_keys PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "readme_case_keys: OK: ")
+# ==============================================================================================
+# END issue #14 item 7
+# ==============================================================================================

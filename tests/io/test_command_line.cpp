@@ -63,6 +63,14 @@ TEST_CASE("Help and command-line errors stop the run with an exit code", "[io]")
     CHECK_FALSE(parse({"--help"}, code).has_value());
     CHECK(code == 0);
 
+    code = -1;
+    CHECK_FALSE(parse({"--print-keys", "markdown"}, code).has_value());  // prints on rank 0 only (here rank 1)
+    CHECK(code == 0);
+
+    code = 0;
+    CHECK_FALSE(parse({"--print-keys", "html"}, code).has_value());
+    CHECK(code != 0);
+
     code = 0;
     CHECK_FALSE(parse({}, code).has_value());  // no case file
     CHECK(code != 0);

@@ -132,8 +132,3 @@ TEST_CASE("Effective moduli of one material reduce to the single-material formul
     rigid.youngs_modulus = 1e30;  // a rigid wall leaves the particle's own compliance
     CHECK_THAT(effective_youngs_modulus(m, rigid), WithinRel(63e6 / (1.0 - 0.21 * 0.21), 1e-12));
 }
-
-TEST_CASE("The Rayleigh time of the paper's glass bead is about 42 microseconds", "[physics]")
-{
-    CHECK_THAT(rayleigh_time(1.25e-3, 2500.0, 63e6, 0.21), WithinRel(42e-6, 0.01));
-}
