@@ -5,6 +5,7 @@
 #include "core/contact_history.hpp"
 #include "core/integrator.hpp"
 #include "core/particle_store.hpp"
+#include "core/solid_sphere.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/material.hpp"
 #include "physics/wall_forces.hpp"
@@ -22,8 +23,8 @@ constexpr double k_poisson = 0.21;
 constexpr double k_gravity = 9.81;     // m/s^2
 constexpr double k_dt = 2.5e-6;        // s
 
-inline double sphere_mass(double r = k_radius) { return k_density * 4.0 / 3.0 * k_pi * r * r * r; }
-inline double sphere_inertia(double r = k_radius) { return 0.4 * sphere_mass(r) * r * r; }
+inline double sphere_mass(double r = k_radius) { return solid_sphere_mass(k_density, r); }
+inline double sphere_inertia(double r = k_radius) { return solid_sphere_inertia(sphere_mass(r), r); }
 
 /// The paper's softened glass; the linear-law members get a collision time of 1e-4 s and the
 /// usual k_t / k_n = 2/7.
