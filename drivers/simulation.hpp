@@ -145,8 +145,8 @@ public:
     /// with its writable history; valid until the next step.
     [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory*>> listed_pairs_for_test();
 
-    /// The live contacts whose lower-gid particle this rank owns (each contact on one rank).
-    [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> live_contacts() const;
+    /// The touching contacts whose lower-gid particle this rank owns (each contact on one rank).
+    [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> touching_contacts() const;
 
     /// What a checkpoint holds of this rank: owned particles (with force, torque and positions
     /// at the last list build), every contact that is touching or bridged whose lower-gid

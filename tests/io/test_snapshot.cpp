@@ -61,7 +61,7 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
     const testing::RunState state = testing::gather_state(sim);
     const physics::LiquidTally liquid = sim.total_liquid();
     const auto n_alive = parallel::allreduce(static_cast<long>(sim.checkpoint_state().contacts.size()), parallel::Op::Sum, comm);
-    const auto n_touching = parallel::allreduce(static_cast<long>(sim.live_contacts().size()), parallel::Op::Sum, comm);
+    const auto n_touching = parallel::allreduce(static_cast<long>(sim.touching_contacts().size()), parallel::Op::Sum, comm);
 
     if (rank == 0) {
         const std::string path = dir.file("snapshot_000007.h5");

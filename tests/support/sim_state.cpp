@@ -69,7 +69,7 @@ RunState gather_state(const drivers::Simulation& sim)
         p.walls = s.wall_history[i];
         append(particles, p);
     }
-    for (const auto& [key, history] : sim.live_contacts()) append(contacts, ContactState{key.first, key.second, history});
+    for (const auto& [key, history] : sim.touching_contacts()) append(contacts, ContactState{key.first, key.second, history});
     RunState state;
     state.particles = unpack_all<ParticleState>(parallel::gather_bytes(particles, 0, sim.comm()));
     state.contacts = unpack_all<ContactState>(parallel::gather_bytes(contacts, 0, sim.comm()));
