@@ -1,5 +1,5 @@
 #pragma once
-// The entries of summary.json at the end of a run (drivers/run.cpp writes the file).
+// The entries of summary.json at the end of a run (drivers/run_finish.cpp writes the file).
 #include "drivers/observer.hpp"
 #include "drivers/simulation.hpp"
 #include "io/summary_json.hpp"

@@ -2,7 +2,7 @@
 // Simulated times as whole time steps: round(t / dt), clamped to k_max_steps so that a huge time
 // (an interval of 1e300 s, a dt of 1e-300 s) never overflows the conversion to an integer
 // (std::llround of a value beyond 9.2e18 is undefined). The end of a run is refused above it
-// (drivers/run.cpp); an interval that long simply never comes.
+// (drivers/run_setup.cpp); an interval that long simply never comes.
 #include <cmath>
 #include <cstdint>
 
