@@ -4,7 +4,8 @@
 //   kick half -> drift -> wrap -> [rebuild if a particle moved > skin/2 anywhere, else halo update]
 //   -> forces (gravity, pairs in partner-id order, walls in wall order) -> kick half
 // The same code runs on 1 and on N ranks; the state after every step is independent of the
-// number of ranks (issue #7).
+// number of ranks (issue #7). The time step is in simulation.cpp, the restart from a checkpoint,
+// the checkpoint state and the snapshot rows in simulation_checkpoint.cpp.
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
 #include "core/contact_store.hpp"

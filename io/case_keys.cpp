@@ -23,7 +23,7 @@ auto member(T SimulationSpec::*field)
     return [field](auto& s) -> auto& { return s.*field; };
 }
 
-std::string boolean_text(bool b) { return b ? "true" : "false"; }
+std::string boolean_text(const bool& b) { return b ? "true" : "false"; }
 
 std::string vec3_text(const Vec3& v)
 {
@@ -54,36 +54,38 @@ KeyEntry integer_key(const std::string& key, std::int64_t lo, Ref ref, KeyDoc do
             [ref](const SimulationSpec& s) { return std::to_string(ref(s)); }};
 }
 
+/// A key whose value one CaseReader member reads and one function prints.
+template <class Ref, class Value>
+KeyEntry plain_key(const std::string& key, Kind kind, const char* allowed, Ref ref, KeyDoc doc,
+                   Value (CaseReader::*read)(const TomlValue&, const std::string&) const, std::string (*text)(const Value&))
+{
+    return {key, kind, Stage::Main, allowed, std::move(doc),
+            [key, ref, read](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = (r.*read)(v, key); },
+            [ref, text](const SimulationSpec& s) { return text(ref(s)); }};
+}
+
 template <class Ref>
 KeyEntry bool_key(const std::string& key, Ref ref, KeyDoc doc)
 {
-    return {key, Kind::Boolean, Stage::Main, "true, false", std::move(doc),
-            [key, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.boolean(v, key); },
-            [ref](const SimulationSpec& s) { return boolean_text(ref(s)); }};
+    return plain_key(key, Kind::Boolean, "true, false", ref, std::move(doc), &CaseReader::boolean, boolean_text);
 }
 
 template <class Ref>
 KeyEntry string_key(const std::string& key, Ref ref, KeyDoc doc)
 {
-    return {key, Kind::String, Stage::Main, "any", std::move(doc),
-            [key, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.string(v, key); },
-            [ref](const SimulationSpec& s) { return toml_string(ref(s)); }};
+    return plain_key(key, Kind::String, "any", ref, std::move(doc), &CaseReader::string, toml_string);
 }
 
 template <class Ref>
 KeyEntry vec3_key(const std::string& key, Ref ref, KeyDoc doc)
 {
-    return {key, Kind::Vector3, Stage::Main, "any", std::move(doc),
-            [key, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.vec3(v, key); },
-            [ref](const SimulationSpec& s) { return vec3_text(ref(s)); }};
+    return plain_key(key, Kind::Vector3, "any", ref, std::move(doc), &CaseReader::vec3, vec3_text);
 }
 
 template <class Ref>
 KeyEntry bool3_key(const std::string& key, Ref ref, KeyDoc doc)
 {
-    return {key, Kind::Bool3, Stage::Main, "any", std::move(doc),
-            [key, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.bool3(v, key); },
-            [ref](const SimulationSpec& s) { return bool3_text(ref(s)); }};
+    return plain_key(key, Kind::Bool3, "any", ref, std::move(doc), &CaseReader::bool3, bool3_text);
 }
 
 template <class E, class Ref>

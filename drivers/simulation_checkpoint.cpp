@@ -1,0 +1,174 @@
+// The checkpoint side of a Simulation: restore() resumes a run from a checkpoint read by
+// io::read_checkpoint (any number of ranks wrote it, any number reads it), checkpoint_state()
+// gives what a checkpoint holds of this rank, and the snapshot rows of the owned particles and
+// contacts (io/snapshot.hpp). The time step itself is in drivers/simulation.cpp.
+#include "drivers/simulation.hpp"
+
+#include "parallel/comm.hpp"
+#include "parallel/migration.hpp"
+#include "parallel/partition.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace wetdem::drivers {
+
+void Simulation::restore(const io::CheckpointState& state)
+{
+    const io::CheckpointParticles& in = state.particles;
+    const int me = parallel::rank(comm_), n_ranks = parallel::size(comm_);
+    const std::size_t n = in.size();
+    if (state.walls != static_cast<int>(walls_.size()))  // the same on every rank
+        throw io::CaseError("the checkpoint holds the histories of " + std::to_string(state.walls) + " walls, the case has " +
+                            std::to_string(walls_.size()));
+
+    // The decomposition, the halo and the neighbour list are built as the uninterrupted run built
+    // them at its last rebuild: from the positions of that moment (x_at_build). The list is then
+    // valid for exactly as long as that run's was, and the next rebuild comes at the same step.
+    // The current positions are put back afterwards and sent to the ghosts.
+
+    // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
+    double r_local = 0.0;
+    for (const double r : in.radius) r_local = std::max(r_local, r);
+    set_up_grid(std::max(parallel::allreduce(r_local, parallel::Op::Max, comm_), spec_.particle.radius));
+    std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
+    for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
+    cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
+
+    // 2. this rank's slab as owned particles, every field as saved
+    store_ = in;
+
+    // 3. every contact to the rank(s) whose slab holds one of its particles. The slabs are
+    //    consecutive runs of the id order: the first id of each slab locates a particle.
+    std::vector<unsigned long long> first_id(static_cast<std::size_t>(n_ranks), 0);
+    first_id[static_cast<std::size_t>(me)] = n > 0 ? in.gid.front() : ~0ULL;
+    parallel::allreduce(first_id, parallel::Op::Max, comm_);  // each slot is set by one rank only
+    std::vector<std::pair<GlobalId, int>> starts;            // (first id, rank) of the non-empty slabs
+    for (int r = 0; r < n_ranks; ++r)
+        if (first_id[static_cast<std::size_t>(r)] != ~0ULL) starts.emplace_back(first_id[static_cast<std::size_t>(r)], r);
+    auto holder = [&starts](GlobalId id) {
+        const auto it = std::upper_bound(starts.begin(), starts.end(), std::make_pair(id, std::numeric_limits<int>::max()));
+        return it == starts.begin() ? starts.front().second : std::prev(it)->second;
+    };
+    std::vector<std::vector<HistoryRecord>> send(static_cast<std::size_t>(n_ranks));
+    for (const io::ContactRecord& c : state.contacts) {
+        const HistoryRecord record{{c.first, c.second}, c.history};
+        const int a = holder(c.first), b = holder(c.second);
+        send[static_cast<std::size_t>(a)].push_back(record);
+        if (b != a) send[static_cast<std::size_t>(b)].push_back(record);
+    }
+    std::vector<std::vector<HistoryRecord>> attached(n);  // per slab particle, its contacts
+    auto slab_index = [&in](GlobalId id) -> long {
+        const auto it = std::lower_bound(in.gid.begin(), in.gid.end(), id);
+        return it != in.gid.end() && *it == id ? static_cast<long>(it - in.gid.begin()) : -1;
+    };
+    std::string missing;  // a contact naming a particle the checkpoint does not hold (an edited file)
+    for (const HistoryRecord& record : parallel::send_to_ranks(send, comm_))
+        for (const GlobalId end : {record.key.first, record.key.second})
+            if (const long i = slab_index(end); i >= 0) attached[static_cast<std::size_t>(i)].push_back(record);
+            else if (holder(end) == me && missing.empty())
+                missing = "the checkpoint's contact of particles " + std::to_string(record.key.first) + " and " +
+                          std::to_string(record.key.second) + " names particle " + std::to_string(end) + ", which it does not hold";
+    if (const int finder = parallel::allreduce(missing.empty() ? n_ranks : me, parallel::Op::Min, comm_); finder < n_ranks) {
+        parallel::broadcast(missing, finder, comm_);
+        throw io::CaseError(missing);
+    }
+
+    // 4. every particle to the owner of its cell at the last build, with every field (its position
+    //    now, the forces of the last step) and its contacts; then the second half of a rebuild,
+    //    from the build positions
+    contacts_.clear_saved();
+    std::vector<int> dest(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        dest[i] = cell_owner_[grid_.cell_of(in.x_at_build[i])];
+        if (dest[i] == me) contacts_.adopt(attached[i]);
+    }
+    ++rebuilds_;
+    parallel::migrate_with_records<HistoryRecord>(  // from reader slabs: not counted as migrations
+        store_, dest, in_checkpoint, comm_, [&attached](std::size_t i) { return attached[i]; },
+        [this](std::size_t, const std::vector<HistoryRecord>& arrived) { contacts_.adopt(arrived); });
+    std::swap(store_.x, store_.x_at_build);  // the lists, cells and ghosts from the build positions
+    arrange_after_migration();
+    std::swap(store_.x, store_.x_at_build);  // back: owned positions now and at the build ...
+    halo_.update(store_);                    // ... and the ghosts' positions now
+
+    step_ = state.step;
+    liquid_initial_ = state.liquid_initial;
+    migrations_before_ = {state.migrations, state.rebalance_migrations};
+    audits_passed_ = state.audits_passed;
+    // the audits compare with the particles the whole run started with (a file without them:
+    // with those it holds)
+    census_ = state.initial_particles > 0 ? parallel::ParticleCensus{state.initial_particles, state.initial_id_checksum}
+                                          : parallel::take_census(store_, comm_);
+}
+
+io::CheckpointState Simulation::checkpoint_state() const
+{
+    io::CheckpointState out;
+    out.step = step_;
+    out.time = time();
+    out.dt = dt_;
+    out.liquid_initial = liquid_initial_;
+    out.wall_angle = wall_angle();
+    out.wall_angular_velocity = drum_angular_velocity(time());
+    out.case_text = spec_.case_text;
+    out.case_dir = spec_.case_dir;
+    out.walls = static_cast<int>(walls_.size());
+    const RunCounts moved = total_migrations();
+    out.migrations = moved.migrations;
+    out.rebalance_migrations = moved.rebalance_migrations;
+    out.audits_passed = audits_passed_;
+    out.initial_particles = census_.count;
+    out.initial_id_checksum = census_.id_checksum;
+    out.particles = store_;
+    out.particles.clear_ghosts();
+    for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
+    return out;
+}
+
+std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
+{
+    const std::vector<double> liquid = liquid_per_particle().liquid;
+    std::vector<io::SnapshotParticle> out(store_.num_owned());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        io::SnapshotParticle& r = out[i];
+        r.id = store_.gid[i];
+        for (int c = 0; c < 3; ++c) {
+            r.position[c] = store_.x[i][c];
+            r.velocity[c] = store_.v[i][c];
+            r.angular_velocity[c] = store_.omega[i][c];
+            r.force[c] = store_.force[i][c];
+        }
+        r.radius = store_.radius[i];
+        r.film = store_.film[i];
+        r.liquid = liquid[i];
+    }
+    return out;
+}
+
+std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
+{
+    const bool have_forces = pair_results_.exerts_force.size() == list_.num_pairs();  // not before the first step of a restart
+    std::vector<io::SnapshotContact> out;
+    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
+        const ContactHistory& h = contacts_.histories()[p];
+        const std::uint32_t i = list_.first[p], j = list_.second[p];
+        if (!h.engaged() || store_.is_ghost(i)) continue;
+        const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);
+        const double dist = d.norm();
+        io::SnapshotContact c;
+        c.first = store_.gid[i];
+        c.second = store_.gid[j];
+        c.overlap = store_.radius[i] + store_.radius[j] - dist;
+        c.normal_force = have_forces && pair_results_.exerts_force[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
+        c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
+        out.push_back(c);
+    }
+    return out;
+}
+
+}  // namespace wetdem::drivers
