@@ -2,8 +2,6 @@
 
 #include "core/keyed_random.hpp"
 
-#include <unordered_set>
-
 namespace wetdem {
 
 namespace {
@@ -56,7 +54,8 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> ContactStore::bridged_pairs
     return out;
 }
 
-std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborList& list)
+std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborList& list,
+                                    const std::unordered_map<GlobalId, std::uint32_t>& owned)
 {
     histories_.assign(list.num_pairs(), ContactHistory{});
     std::size_t listed_bridges = 0;
@@ -66,7 +65,6 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
         histories_[p] = it->second;
         listed_bridges += it->second.wet;
     }
-    std::unordered_set<GlobalId> owned(store.gid.begin(), store.gid.begin() + static_cast<std::ptrdiff_t>(store.num_owned()));
     std::size_t saved_bridges = 0;
     for (const auto& [key, h] : saved_) saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
     return saved_bridges - listed_bridges;

@@ -7,7 +7,7 @@
 //   records_of(i, list)           the engaged contacts of owned particle i, to travel with it
 //   adopt(records)                those that arrived with particles from other ranks
 //   bridged_pairs(store)          the local index pairs of the saved bridges whose two ends are here
-//   take_back(store, list)        after the new list is built: each listed pair takes its history
+//   take_back(store, list, owned) after the new list is built: each listed pair takes its history
 // No MPI: the records travel through parallel/ (migration, checkpoint redistribution).
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
@@ -56,8 +56,10 @@ public:
     /// list must hold them whatever their distance.
     [[nodiscard]] std::vector<std::pair<std::uint32_t, std::uint32_t>> bridged_pairs(const ParticleStore& store) const;
     /// After the list was built: every pair takes its saved history (a new pair: none). Returns
-    /// how many saved bridges with an owned end found no pair (their liquid would be lost: 0).
-    std::size_t take_back(const ParticleStore& store, const NeighborList& list);
+    /// how many saved bridges with an owned end (a key of `owned`: the owned particles by global
+    /// id) found no pair (their liquid would be lost: 0).
+    std::size_t take_back(const ParticleStore& store, const NeighborList& list,
+                          const std::unordered_map<GlobalId, std::uint32_t>& owned);
     /// The engaged contacts whose lower-gid particle is owned (each contact once over the ranks).
     [[nodiscard]] std::vector<HistoryRecord> engaged_owned(const ParticleStore& store, const NeighborList& list) const;
 

@@ -215,12 +215,12 @@ void Simulation::arrange_after_migration()
 
     // 5. the new pairs take their history back; every bridge of an owned particle must be listed
     //    again, or its liquid would be lost: check it
-    const std::size_t lost_bridges = contacts_.take_back(store_, list_);
+    owned_index_.clear();
+    for (std::size_t i = 0; i < store_.num_owned(); ++i) owned_index_[store_.gid[i]] = static_cast<std::uint32_t>(i);
+    const std::size_t lost_bridges = contacts_.take_back(store_, list_, owned_index_);
     if (liquid_ && lost_bridges != 0)
         throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(lost_bridges) +
                                " liquid bridges left the neighbour list before rupturing");
-    owned_index_.clear();
-    for (std::size_t i = 0; i < store_.num_owned(); ++i) owned_index_[store_.gid[i]] = static_cast<std::uint32_t>(i);
     physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
 }
 

@@ -179,9 +179,9 @@ void write_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, cons
             for (std::size_t j = 0; j < walls; ++j) history.set(i * walls + j, plain(column[i][j]));
         write_histories(w.get(), rows, {walls}, history, comm, status);
     } else if constexpr (std::is_same_v<T, Vec3>) {
-        h5::write_rows(g, f.name, rows, {3}, flat(column).data(), f.unit, comm, status);
+        h5::write_rows(g, f.name, rows, row_shape(column, walls), flat(column).data(), f.unit, comm, status);
     } else {
-        h5::write_rows(g, f.name, rows, {}, column.data(), f.unit, comm, status);
+        h5::write_rows(g, f.name, rows, row_shape(column, walls), column.data(), f.unit, comm, status);
     }
 }
 
@@ -199,10 +199,10 @@ void read_field(hid_t g, const FieldInfo& f, std::vector<T>& column, const RowBl
             for (std::size_t j = 0; j < walls; ++j) column[i][j] = history.get(i * walls + j);
     } else if constexpr (std::is_same_v<T, Vec3>) {
         std::vector<double> values(3 * column.size());
-        h5::read_rows(g, f.name, rows, {3}, values.data(), comm, status);
+        h5::read_rows(g, f.name, rows, row_shape(column, walls), values.data(), comm, status);
         for (std::size_t i = 0; i < column.size(); ++i) column[i] = Vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
     } else {
-        h5::read_rows(g, f.name, rows, {}, column.data(), comm, status);
+        h5::read_rows(g, f.name, rows, row_shape(column, walls), column.data(), comm, status);
     }
 }
 

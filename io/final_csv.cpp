@@ -17,19 +17,11 @@
 namespace wetdem::io {
 namespace {
 
-/// Numbers per particle after its id: the csv columns of every field but the id, then the liquid.
-std::size_t doubles_per_particle()
-{
-    std::size_t n = 1;
-    ParticleStore{}.for_each_field(0, [&n](const FieldInfo& f, const auto& column) {
-        using T = typename std::decay_t<decltype(column)>::value_type;
-        if (*f.csv == '\0' || std::is_same_v<T, GlobalId>) return;
-        n += std::is_same_v<T, Vec3> ? 3 : 1;
-    });
-    return n;
-}
-
-const int k_doubles_per_particle = static_cast<int>(doubles_per_particle());
+/// Numbers per particle after its id: one per column of the header but the first.
+const int k_doubles_per_particle = [] {
+    const std::string header = final_csv_header();
+    return static_cast<int>(std::count(header.begin(), header.end(), ','));
+}();
 
 std::string write_sorted(const std::string& path, const std::vector<std::uint64_t>& gids,
                          const std::vector<double>& values)

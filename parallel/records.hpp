@@ -3,7 +3,6 @@
 // This is the one place where records become bytes and back; callers in drivers/ and io/ name a
 // record type and the ranks it goes to, never a byte offset.
 //   send_to_ranks(out, comm)               out[r] to rank r (every rank may be a destination)
-//   send_to_owners(records, owner_of, comm) each record to the rank owner_of(record)
 //   migrate_with_records(...)              (parallel/migration.hpp) a particle with its records
 //   Halo::send_to_ghost_owners<Record>     (parallel/halo.hpp) records to the owners of ghosts
 // A record is copied as its bytes, so it must be standard-layout and trivially destructible with
@@ -56,16 +55,6 @@ std::vector<Record> send_to_ranks(const std::vector<std::vector<Record>>& out, M
         in.insert(in.end(), part.begin(), part.end());
     }
     return in;
-}
-
-/// Every record to the rank owner_of(record) (0 <= rank < size(comm)); returns what this rank
-/// received, in rank order. Collective.
-template <class Record, class OwnerOf>
-std::vector<Record> send_to_owners(const std::vector<Record>& records, OwnerOf owner_of, MPI_Comm comm)
-{
-    std::vector<std::vector<Record>> out(static_cast<std::size_t>(size(comm)));
-    for (const Record& r : records) out[static_cast<std::size_t>(owner_of(r))].push_back(r);
-    return send_to_ranks(out, comm);
 }
 
 }  // namespace wetdem::parallel
