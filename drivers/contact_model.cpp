@@ -44,4 +44,19 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
     }
 }
 
+std::optional<physics::LiquidBridgeParams> make_liquid_model(const io::SimulationSpec& spec)
+{
+    if (!spec.liquid.enabled) return std::nullopt;
+    return physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
+                                              spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
+                                              spec.liquid.distribution_coefficient);
+}
+
+std::optional<physics::WallBridgeParams> make_wall_bridge_model(const io::SimulationSpec& spec,
+                                                                const std::optional<physics::LiquidBridgeParams>& liquid)
+{
+    if (!liquid || !spec.liquid.wall_bridges) return std::nullopt;
+    return physics::WallBridgeParams{*liquid, spec.liquid.wall_beta, spec.liquid.wall_v_max};
+}
+
 }  // namespace wetdem::drivers

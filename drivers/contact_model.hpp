@@ -1,10 +1,14 @@
 #pragma once
 // The contact law of a case, chosen once at start-up: a std::variant visited outside the pair
-// loop, so the loops themselves are templates on the law (no virtual call per pair).
+// loop, so the loops themselves are templates on the law (no virtual call per pair); and the
+// liquid bridge model of a wet case.
 #include "io/case_spec.hpp"
 #include "physics/hertz_mindlin.hpp"
 #include "physics/linear_spring_dashpot.hpp"
+#include "physics/liquid_bridge.hpp"
+#include "physics/wall_bridges.hpp"
 
+#include <optional>
 #include <variant>
 
 namespace wetdem::drivers {
@@ -20,6 +24,13 @@ using ContactModel = std::variant<ContactModelOf<physics::HertzMindlin>, Contact
 
 /// Physics parameters of the case's law for particle pairs and particle-wall pairs.
 [[nodiscard]] ContactModel make_contact_model(const io::SimulationSpec& spec);
+
+/// The particle-particle bridge model of a wet case ([liquid] enabled), none for a dry one.
+[[nodiscard]] std::optional<physics::LiquidBridgeParams> make_liquid_model(const io::SimulationSpec& spec);
+
+/// The wall bridge model (liquid.wall_bridges of a wet case), none otherwise.
+[[nodiscard]] std::optional<physics::WallBridgeParams> make_wall_bridge_model(const io::SimulationSpec& spec,
+                                                                            const std::optional<physics::LiquidBridgeParams>& liquid);
 
 /// The case's material in physics terms.
 [[nodiscard]] physics::Material to_material(const io::MaterialSpec& m);

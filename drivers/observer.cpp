@@ -1,5 +1,6 @@
 #include "drivers/observer.hpp"
 
+#include "drivers/measures.hpp"
 #include "drivers/step_count.hpp"
 
 #include "io/maps_file.hpp"
@@ -69,7 +70,7 @@ ParticleFlow Observer::particle_flow(const Simulation& sim) const
         parallel::exchange_nearby(points, positions, max_reach, sim.grid(), sim.cell_owner(), sim.comm());
     points.insert(points.end(), copies.begin(), copies.end());
     flow.temperature = physics::granular_temperature(points, n, reach, sim.grid());
-    flow.liquid = sim.liquid_per_particle();
+    flow.liquid = liquid_per_particle(sim);
     return flow;
 }
 

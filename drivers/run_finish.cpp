@@ -1,6 +1,7 @@
 // What a run writes and prints when its loop ends (drivers/run_finish.hpp).
 #include "drivers/run_finish.hpp"
 
+#include "drivers/measures.hpp"
 #include "drivers/run_summary.hpp"
 #include "drivers/stop_signals.hpp"
 #include "io/final_csv.hpp"
@@ -49,7 +50,7 @@ void finish_run(const std::string& out_dir, bool profile, const RunPlan& plan, c
                 const Observer& observer, const RunOutputs& outputs, const LoopResult& loop)
 {
     const MPI_Comm comm = sim.comm();
-    io::write_final_csv(sim.particles(), sim.liquid_per_particle().own, comm, out_dir + "/final.csv");
+    io::write_final_csv(sim.particles(), liquid_per_particle(sim).own, comm, out_dir + "/final.csv");
     const std::int64_t steps_run = sim.step() - loop.start_step;
     RunFigures figures;
     figures.total_particles = outputs.total_particles();

@@ -1,6 +1,7 @@
 // The outputs of a running simulation and the steps they fall due at (drivers/run_outputs.hpp).
 #include "drivers/run_outputs.hpp"
 
+#include "drivers/measures.hpp"
 #include "drivers/series_columns.hpp"
 #include "drivers/step_count.hpp"
 #include "drivers/wall_clock.hpp"
@@ -113,7 +114,7 @@ void RunOutputs::write_step_outputs()
 double RunOutputs::write_row(double steps_per_second)
 {
     const double imbalance = parallel::load_imbalance(sim_.particles().num_owned(), comm_);
-    const physics::LiquidTally liquid = sim_.total_liquid();
+    const physics::LiquidTally liquid = total_liquid(sim_);
     drift_ = sim_.liquid_drift(liquid);
     const double angle = observer_.angle_of_repose(sim_);
     angle_times_.push_back(sim_.time());
@@ -121,7 +122,7 @@ double RunOutputs::write_row(double steps_per_second)
     series_.write_row(series_row({sim_, liquid, total_particles_, steps_per_second, imbalance, drift_, angle}));
     if (histogram_) {
         std::vector<double> row{sim_.time()};
-        for (const std::int64_t n : sim_.bridge_volume_histogram(k_histogram_bins)) row.push_back(static_cast<double>(n));
+        for (const std::int64_t n : bridge_volume_histogram(sim_, k_histogram_bins)) row.push_back(static_cast<double>(n));
         histogram_->write_row(row);
     }
     return imbalance;
@@ -146,7 +147,7 @@ void RunOutputs::write_snapshot(const ParticleFlow& flow)
     const std::int64_t index = sim_.step() / snapshot_every_;
     std::vector<io::SnapshotParticle> rows = sim_.snapshot_particles();
     Observer::fill_snapshot(rows, flow);
-    snapshots_.write(index, rows, sim_.snapshot_contacts(), info);
+    snapshots_.write(index, rows, snapshot_contacts(sim_), info);
     cost_.snapshot_seconds += wall_clock() - t0;
     ++cost_.snapshots;
     if (rank_ == 0) cost_.snapshot_bytes = file_size(out_dir_ + "/" + io::SnapshotSeries::file_name(index));

@@ -1,6 +1,7 @@
 #include "drivers/run_summary.hpp"
 
 #include "core/build_info.hpp"
+#include "drivers/measures.hpp"
 #include "io/case_file.hpp"
 #include "parallel/comm.hpp"
 #include "physics/dimensionless.hpp"
@@ -15,7 +16,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const io::SimulationSpec& spec = sim.spec();
     const MPI_Comm comm = sim.comm();
     const double halo_bytes = parallel::allreduce(static_cast<double>(sim.halo_bytes_per_step()), parallel::Op::Sum, comm);
-    const physics::LiquidTally liquid = sim.total_liquid();
+    const physics::LiquidTally liquid = total_liquid(sim);
     const RunCounts moved = sim.total_migrations();
     const parallel::ParticleCensus census_now = sim.current_census();
     const double audit_seconds = parallel::allreduce(sim.timer().seconds(Phase::Audit), parallel::Op::Max, comm);
@@ -45,8 +46,8 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"simulated_time", sim.time()},
         {"wall_seconds", f.wall_seconds},
         {"particle_steps_per_second", f.particle_steps_per_second},
-        {"kinetic_energy", sim.total_kinetic_energy()},
-        {"contacts", sim.total_contacts()},
+        {"kinetic_energy", total_kinetic_energy(sim)},
+        {"contacts", total_contacts(sim)},
         {"rebuilds", sim.rebuilds()},
         {"rebalances", sim.rebalances()},
         // particles that changed owner rank (restarts included), and by re-balancing
@@ -88,7 +89,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"bridge_volume", liquid.bridges},
         {"bridges", liquid.bridge_count},
         {"mean_bridge_volume", liquid.bridge_count > 0 ? liquid.bridges / static_cast<double>(liquid.bridge_count) : 0.0},
-        {"mean_bridge_force_N", sim.mean_bridge_force()},
+        {"mean_bridge_force_N", mean_bridge_force(sim)},
         // observables
         {"angle_of_repose_deg", f.angle.mean},
         {"angle_of_repose_std_deg", f.angle.std},

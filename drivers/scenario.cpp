@@ -203,4 +203,16 @@ double max_radius(const std::vector<io::ParticleRecord>& particles)
     return r;
 }
 
+Vec3 drum_angular_velocity(const io::SimulationSpec& spec, double t) noexcept
+{
+    if (spec.scenario != io::Scenario::Drum || t < spec.drum.settle_time) return Vec3::Zero();
+    return Vec3(0.0, 2.0 * k_pi * spec.drum.rpm / 60.0, 0.0);
+}
+
+double drum_angle(const io::SimulationSpec& spec, double t) noexcept
+{
+    if (spec.scenario != io::Scenario::Drum) return 0.0;
+    return std::max(0.0, t - spec.drum.settle_time) * 2.0 * k_pi * spec.drum.rpm / 60.0;
+}
+
 }  // namespace wetdem::drivers

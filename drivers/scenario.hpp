@@ -44,6 +44,14 @@ inline constexpr double k_max_initial_overlap = 0.05;
 ///         k_max_initial_overlap of the smaller radius (naming both ids and the overlap).
 [[nodiscard]] std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec& spec);
 
+/// Angular velocity of the drum at time t, rad/s: Omega = 2 pi rpm / 60 about +y once
+/// t >= drum.settle_time, zero before and for a box.
+[[nodiscard]] Vec3 drum_angular_velocity(const io::SimulationSpec& spec, double t) noexcept;
+
+/// Angle the drum has turned by at time t, rad: 2 pi rpm / 60 (t - drum.settle_time), 0 before
+/// and for a box.
+[[nodiscard]] double drum_angle(const io::SimulationSpec& spec, double t) noexcept;
+
 /// Largest particle radius of a list, m.
 [[nodiscard]] double max_radius(const std::vector<io::ParticleRecord>& particles);
 

@@ -2,6 +2,7 @@
 #include "drivers/series_columns.hpp"
 
 #include "core/vec3.hpp"
+#include "drivers/measures.hpp"
 
 #include <cstdio>
 
@@ -17,9 +18,9 @@ const std::vector<SeriesColumn>& series_columns()
 {
     static const std::vector<SeriesColumn> columns{
         {"time", "s", [](const RowContext& r) { return r.sim.time(); }},
-        {"kinetic_energy", "J", [](const RowContext& r) { return r.sim.total_kinetic_energy(); }},
+        {"kinetic_energy", "J", [](const RowContext& r) { return total_kinetic_energy(r.sim); }},
         {"particles", "1", [](const RowContext& r) { return r.total_particles; }},
-        {"contacts", "1", [](const RowContext& r) { return static_cast<double>(r.sim.total_contacts()); }},
+        {"contacts", "1", [](const RowContext& r) { return static_cast<double>(total_contacts(r.sim)); }},
         {"steps_per_second", "1/s", [](const RowContext& r) { return r.steps_per_second; }},
         {"imbalance", "1", [](const RowContext& r) { return r.imbalance; }},
         {"wall_angle_deg", "deg", [](const RowContext& r) { return r.sim.wall_angle() * 180.0 / k_pi; }},

@@ -15,7 +15,7 @@ namespace wetdem::drivers {
 /// loop measured for it (drivers/run_outputs.cpp).
 struct RowContext {
     const Simulation& sim;
-    const physics::LiquidTally& liquid;  ///< sim.total_liquid() at this step
+    const physics::LiquidTally& liquid;  ///< total_liquid(sim) at this step
     double total_particles;              ///< over all ranks
     double steps_per_second;             ///< since the previous row (0 at the first row)
     double imbalance;                    ///< max / mean owned particles over the ranks

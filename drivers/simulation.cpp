@@ -3,6 +3,7 @@
 #include "core/integrator.hpp"
 #include "core/keyed_random.hpp"
 #include "core/solid_sphere.hpp"
+#include "drivers/measures.hpp"
 #include "drivers/scenario.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
@@ -20,28 +21,17 @@ namespace wetdem::drivers {
 Simulation::Simulation(const io::SimulationSpec& spec, MPI_Comm comm) : Simulation(spec, make_initial_particles(spec), comm) {}
 
 Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm)
-    : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), walls_(make_walls(spec))
+    : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), liquid_(make_liquid_model(spec)),
+      wall_bridges_(make_wall_bridge_model(spec, liquid_)), walls_(make_walls(spec))
 {
-    set_up_liquid();
     initialise(particles);
 }
 
 Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState& state, MPI_Comm comm)
-    : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), walls_(make_walls(spec))
+    : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), liquid_(make_liquid_model(spec)),
+      wall_bridges_(make_wall_bridge_model(spec, liquid_)), walls_(make_walls(spec))
 {
-    set_up_liquid();
     restore(state);
-}
-
-void Simulation::set_up_liquid()
-{
-    const io::SimulationSpec& spec = spec_;
-    if (spec.liquid.enabled)
-        liquid_ = physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
-                                                     spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
-                                                     spec.liquid.distribution_coefficient);
-    if (liquid_ && spec.liquid.wall_bridges)
-        wall_bridges_ = physics::WallBridgeParams{*liquid_, spec.liquid.wall_beta, spec.liquid.wall_v_max};
 }
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
@@ -66,7 +56,7 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     }
     census_ = parallel::take_census(store_, comm_);
     rebuild(false);
-    liquid_initial_ = total_liquid().total();
+    liquid_initial_ = total_liquid(*this).total();
     compute_forces();
     // Pairs that touch at the start (a packed bed from a CSV file) are contacts without a bridge:
     // their bridges form now, as they would on touching during the run (liquid is conserved).
@@ -230,7 +220,7 @@ std::optional<std::string> Simulation::audit()
     auto result = parallel::audit_particles(store_, census_, step_, comm_);
     if (!result && liquid_) result = parallel::audit_bridges(store_, list_, contacts_.histories(), halo_, step_, comm_);
     if (!result && liquid_) {
-        const double drift = liquid_drift();
+        const double drift = liquid_drift(total_liquid(*this));
         if (!(std::abs(drift) <= k_max_liquid_drift)) {
             char text[160];
             std::snprintf(text, sizeof text, "audit at step %lld: total liquid drifted by %.3e (relative), more than %.0e",
@@ -256,80 +246,6 @@ double Simulation::liquid_drift(const physics::LiquidTally& now) const noexcept
 {
     if (!liquid_ || liquid_initial_ == 0.0) return 0.0;
     return (now.total() - liquid_initial_) / liquid_initial_;
-}
-
-Vec3 Simulation::drum_angular_velocity(double t) const noexcept
-{
-    if (spec_.scenario != io::Scenario::Drum || t < spec_.drum.settle_time) return Vec3::Zero();
-    return Vec3(0.0, 2.0 * k_pi * spec_.drum.rpm / 60.0, 0.0);
-}
-
-double Simulation::wall_angle() const noexcept
-{
-    if (spec_.scenario != io::Scenario::Drum) return 0.0;
-    return std::max(0.0, time() - spec_.drum.settle_time) * 2.0 * k_pi * spec_.drum.rpm / 60.0;
-}
-
-double Simulation::total_kinetic_energy() const
-{
-    return parallel::allreduce(kinetic_energy(store_), parallel::Op::Sum, comm_);
-}
-
-std::int64_t Simulation::total_contacts() const
-{
-    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(store_, list_, contacts_.histories()));
-    return parallel::allreduce(local, parallel::Op::Sum, comm_);
-}
-
-physics::LiquidTally Simulation::total_liquid() const
-{
-    physics::LiquidTally t = physics::tally_liquid(store_, list_, contacts_.histories());
-    std::vector<double> sums{t.film, t.bridges};
-    parallel::allreduce(sums, parallel::Op::Sum, comm_);
-    t.film = sums[0];
-    t.bridges = sums[1];
-    t.bridge_count = parallel::allreduce(t.bridge_count, parallel::Op::Sum, comm_);
-    return t;
-}
-
-std::vector<std::int64_t> Simulation::bridge_volume_histogram(int bins) const
-{
-    std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
-    if (liquid_) {
-        for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-            if (!contacts_.histories()[p].wet || store_.is_ghost(list_.first[p])) continue;
-            const double v_max = physics::bridge_max_volume(
-                *liquid_, physics::bridge_radius(store_.radius[list_.first[p]], store_.radius[list_.second[p]]));
-            const double fraction = contacts_.histories()[p].bridge_volume() / v_max;
-            ++counts[static_cast<std::size_t>(std::clamp(static_cast<int>(fraction * bins), 0, bins - 1))];
-        }
-    }
-    parallel::allreduce(counts, parallel::Op::Sum, comm_);
-    return counts;
-}
-
-physics::ParticleLiquid Simulation::liquid_per_particle() const
-{
-    return physics::liquid_per_particle(store_, list_, contacts_.histories());
-}
-
-double Simulation::mean_bridge_force() const
-{
-    std::vector<double> sum_and_count{0.0, 0.0};
-    if (liquid_) {
-        for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-            const ContactHistory& h = contacts_.histories()[p];
-            const std::uint32_t i = list_.first[p], j = list_.second[p];
-            if (!h.wet || store_.is_ghost(i)) continue;
-            const double separation =
-                grid_.minimum_image(store_.x[j] - store_.x[i]).norm() - store_.radius[i] - store_.radius[j];
-            const double R = physics::bridge_radius(store_.radius[i], store_.radius[j]);
-            sum_and_count[0] += physics::capillary_force(*liquid_, R, h.bridge_volume(), separation);
-            sum_and_count[1] += 1.0;
-        }
-    }
-    parallel::allreduce(sum_and_count, parallel::Op::Sum, comm_);
-    return sum_and_count[1] > 0.0 ? sum_and_count[0] / sum_and_count[1] : 0.0;
 }
 
 void Simulation::liquid_events()
@@ -371,28 +287,11 @@ void Simulation::reconcile_bridges()
     }
 }
 
-std::optional<ContactHistory> Simulation::contact_history(GlobalId a, GlobalId b) const
-{
-    const PairKey key{std::min(a, b), std::max(a, b)};
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        if (store_.gid[list_.first[p]] == key.first && store_.gid[list_.second[p]] == key.second) return contacts_.histories()[p];
-    return std::nullopt;
-}
-
 std::vector<std::pair<PairKey, ContactHistory*>> Simulation::listed_pairs_for_test()
 {
     std::vector<std::pair<PairKey, ContactHistory*>> out;
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
         out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &contacts_.histories()[p]});
-    return out;
-}
-
-std::vector<std::pair<PairKey, ContactHistory>> Simulation::touching_contacts() const
-{
-    std::vector<std::pair<PairKey, ContactHistory>> out;
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        if (contacts_.histories()[p].touching && !store_.is_ghost(list_.first[p]))
-            out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, contacts_.histories()[p]});
     return out;
 }
 

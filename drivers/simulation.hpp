@@ -4,8 +4,10 @@
 //   kick half -> drift -> wrap -> [rebuild if a particle moved > skin/2 anywhere, else halo update]
 //   -> forces (gravity, pairs in partner-id order, walls in wall order) -> kick half
 // The same code runs on 1 and on N ranks; the state after every step is independent of the
-// number of ranks (issue #7). The time step is in simulation.cpp, the restart from a checkpoint,
-// the checkpoint state and the snapshot rows in simulation_checkpoint.cpp.
+// number of ranks (issue #7). The time step is in simulation.cpp, the restart from a checkpoint
+// and the checkpoint state in simulation_checkpoint.cpp; what the run measures of itself
+// (energy, contacts, liquid, histogram, snapshot contact rows) in drivers/measures.hpp, through
+// the read-only accessors below.
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
 #include "core/contact_store.hpp"
@@ -13,6 +15,7 @@
 #include "core/particle_store.hpp"
 #include "core/phase_timer.hpp"
 #include "drivers/contact_model.hpp"
+#include "drivers/scenario.hpp"
 #include "io/case_spec.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_particles.hpp"
@@ -110,44 +113,30 @@ public:
     [[nodiscard]] parallel::ParticleCensus current_census() const;
     [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
     /// Drum rotation angle since it started to turn, rad (0 for a box).
-    [[nodiscard]] double wall_angle() const noexcept;
+    [[nodiscard]] double wall_angle() const noexcept { return drivers::drum_angle(spec_, time()); }
     /// Angular velocity of the drum at time t (zero while settling), rad/s.
-    [[nodiscard]] Vec3 drum_angular_velocity(double t) const noexcept;
+    [[nodiscard]] Vec3 drum_angular_velocity(double t) const noexcept { return drivers::drum_angular_velocity(spec_, t); }
 
-    /// Global sums over owned particles. Collective.
-    [[nodiscard]] double total_kinetic_energy() const;
-    [[nodiscard]] std::int64_t total_contacts() const;
-    /// Films, bridge liquid and bridge count summed over ranks (each bridge once). Collective.
-    [[nodiscard]] physics::LiquidTally total_liquid() const;
     /// Total liquid at the start of the run, m^3.
     [[nodiscard]] double initial_liquid() const noexcept { return liquid_initial_; }
-    /// (total liquid now - at start) / at start; 0 for a dry run. Collective.
-    [[nodiscard]] double liquid_drift() const { return liquid_drift(total_liquid()); }
-    /// The same from a tally already taken with total_liquid() (not collective).
+    /// (tally.total() - at start) / at start, from a tally of total_liquid() (drivers/measures.hpp);
+    /// 0 for a dry run.
     [[nodiscard]] double liquid_drift(const physics::LiquidTally& now) const noexcept;
-    /// Audits stop the run when |liquid_drift()| exceeds this.
+    /// Audits stop the run when |liquid drift| exceeds this.
     static constexpr double k_max_liquid_drift = 1e-12;
     [[nodiscard]] bool wet() const noexcept { return liquid_.has_value(); }
     [[nodiscard]] const std::optional<physics::LiquidBridgeParams>& liquid_params() const noexcept { return liquid_; }
-    /// Counts of bridges by V_b / V_max in `bins` equal bins over [0, 1], each bridge once
-    /// over all ranks. Collective.
-    [[nodiscard]] std::vector<std::int64_t> bridge_volume_histogram(int bins) const;
-    /// Liquid (film + half of each bridge) and bridge count of each owned particle, in store
-    /// order (physics::liquid_per_particle).
-    [[nodiscard]] physics::ParticleLiquid liquid_per_particle() const;
-    /// Mean magnitude of the capillary force over the live particle-particle bridges, N (0
-    /// without bridges). Collective.
-    [[nodiscard]] double mean_bridge_force() const;
 
-    /// History of the contact between two particles, if this rank lists the pair.
-    [[nodiscard]] std::optional<ContactHistory> contact_history(GlobalId a, GlobalId b) const;
+    // ---- read-only views of the state, for drivers/measures.hpp and the observer ----
+    [[nodiscard]] const NeighborList& neighbor_list() const noexcept { return list_; }
+    /// The history of every listed pair, in list order.
+    [[nodiscard]] const ContactStore& contact_store() const noexcept { return contacts_; }
+    /// The pair results of the last step (empty before the first step of a restart).
+    [[nodiscard]] const physics::PairResults& pair_results() const noexcept { return pair_results_; }
 
     /// For tests only (corrupting a copy to see the audit catch it): every pair this rank lists,
     /// with its writable history; valid until the next step.
     [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory*>> listed_pairs_for_test();
-
-    /// The touching contacts whose lower-gid particle this rank owns (each contact on one rank).
-    [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory>> touching_contacts() const;
 
     /// What a checkpoint holds of this rank: owned particles (with force, torque and positions
     /// at the last list build), every contact that is touching or bridged whose lower-gid
@@ -159,12 +148,7 @@ public:
     /// Snapshot rows of the owned particles (liquid: liquid_per_particle(); the flow fields are
     /// left to drivers/observer.hpp).
     [[nodiscard]] std::vector<io::SnapshotParticle> snapshot_particles() const;
-    /// Snapshot rows of the touching or bridged pairs whose lower-gid particle is owned; the
-    /// normal force is the pair force of the last step along the centre line (> 0 repulsive).
-    [[nodiscard]] std::vector<io::SnapshotContact> snapshot_contacts() const;
-
 private:
-    void set_up_liquid();
     void set_up_grid(double r_max);
     void initialise(const std::vector<io::ParticleRecord>& particles);
     void restore(const io::CheckpointState& state);

@@ -2,6 +2,7 @@
 // io::read_checkpoint (any number of ranks wrote it, any number reads it), checkpoint_state()
 // gives what a checkpoint holds of this rank, and the snapshot rows of the owned particles and
 // contacts (io/snapshot.hpp). The time step itself is in drivers/simulation.cpp.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 
 #include "parallel/comm.hpp"
@@ -132,7 +133,7 @@ io::CheckpointState Simulation::checkpoint_state() const
 
 std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
 {
-    const std::vector<double> liquid = liquid_per_particle().liquid;
+    const std::vector<double> liquid = drivers::liquid_per_particle(*this).liquid;
     std::vector<io::SnapshotParticle> out(store_.num_owned());
     for (std::size_t i = 0; i < out.size(); ++i) {
         io::SnapshotParticle& r = out[i];
@@ -146,27 +147,6 @@ std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
         r.radius = store_.radius[i];
         r.film = store_.film[i];
         r.liquid = liquid[i];
-    }
-    return out;
-}
-
-std::vector<io::SnapshotContact> Simulation::snapshot_contacts() const
-{
-    const bool have_forces = pair_results_.exerts_force.size() == list_.num_pairs();  // not before the first step of a restart
-    std::vector<io::SnapshotContact> out;
-    for (std::size_t p = 0; p < list_.num_pairs(); ++p) {
-        const ContactHistory& h = contacts_.histories()[p];
-        const std::uint32_t i = list_.first[p], j = list_.second[p];
-        if (!h.engaged() || store_.is_ghost(i)) continue;
-        const Vec3 d = grid_.minimum_image(store_.x[i] - store_.x[j]);
-        const double dist = d.norm();
-        io::SnapshotContact c;
-        c.first = store_.gid[i];
-        c.second = store_.gid[j];
-        c.overlap = store_.radius[i] + store_.radius[j] - dist;
-        c.normal_force = have_forces && pair_results_.exerts_force[p] && dist > 0.0 ? pair_results_.value[p].force_on_first.dot(d) / dist : 0.0;
-        c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
-        out.push_back(c);
     }
     return out;
 }

@@ -3,6 +3,7 @@
 // a NaN share of an owned particle each stop it with one message, the same on every rank,
 // naming the pair and the step. On one rank there are no cross-rank bridges: the share checks
 // are tested alone.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "parallel/comm.hpp"
 #include "tests/support/sim_state.hpp"
@@ -64,7 +65,7 @@ TEST_CASE("The liquid audit names a corrupted copy of a cross-rank bridge and a 
     for (int k = 0; k < 300; ++k) sim.advance();
     const auto clean = sim.audit();
     CHECK_FALSE(clean.has_value());
-    REQUIRE(sim.total_liquid().bridge_count > 20);
+    REQUIRE(total_liquid(sim).bridge_count > 20);
     const std::string at_step = "audit at step 300: ";
 
     SECTION("a copy of a cross-rank bridge differs in one bit, or in its flags")

@@ -1,6 +1,7 @@
 // A dense, undamped (e = 1), frictionless packing in a fully periodic box without gravity:
 // kinetic plus Hertz elastic energy, U = (8/15) E* sqrt(R*) delta^(5/2) per contact, is
 // conserved by velocity Verlet to a relative drift below 1e-4 over 10^4 steps.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "physics/material.hpp"
 #include "tests/support/sim_state.hpp"
@@ -55,7 +56,7 @@ TEST_CASE("A dense undamped frictionless packing conserves energy over 10^4 step
     std::int64_t contacts_seen = 0;
     for (int block = 0; block < 10; ++block) {
         for (int k = 0; k < 1000; ++k) sim.advance();
-        contacts_seen += sim.total_contacts();
+        contacts_seen += total_contacts(sim);
         worst = std::max(worst, std::abs(total_energy(sim, e_star) - e0) / e0);
     }
     CHECK(contacts_seen > 500);  // the packing is dense: collisions all the time

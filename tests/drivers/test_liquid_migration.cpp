@@ -2,6 +2,7 @@
 // V_max cap, rupture at S_c with half of the bridge to each particle and C_D of it spread over
 // the particle's other bridges, dry contacts that stay dry. Hand-placed beads of the paper
 // (r = 1.25 mm), no gravity; every case runs on 1, 2, 3 and 4 ranks.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "parallel/comm.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -60,7 +61,7 @@ void run(TwoBeads& t)
     }
     t.film_a = testing::film_of(sim, 1);
     t.film_b = testing::film_of(sim, 2);
-    t.drift = sim.liquid_drift();
+    t.drift = liquid_drift(sim);
 }
 
 }  // namespace
@@ -127,7 +128,7 @@ TEST_CASE("A ruptured bridge feeds the other bridge of each bead by C_D V_b / 2,
             CHECK_THAT(testing::film_of(sim, 2), WithinRel((1.0 - cd) * half + excess, 1e-12));
         if (cd == 1.0) CHECK(excess > 0.0);  // the cap was exercised
         CHECK_THAT(testing::film_of(sim, 3), WithinRel(c - v_bc, 1e-12));
-        CHECK(std::abs(sim.liquid_drift()) < 1e-14);
+        CHECK(std::abs(liquid_drift(sim)) < 1e-14);
     }
 }
 
@@ -139,7 +140,7 @@ TEST_CASE("A contact formed with dry films stays dry while it lasts and wets on 
                                                 bead(2, Vec3(r + 0.05e-3, 0, 0), Vec3(-0.1, 0, 0), 0.0)};
     drivers::Simulation sim(spec, beads, MPI_COMM_WORLD);
     auto touching = [&] {
-        const auto h = sim.contact_history(1, 2);
+        const auto h = contact_history(sim, 1, 2);
         return parallel::allreduce(h && h->touching ? 1 : 0, parallel::Op::Max, sim.comm()) == 1;
     };
     int k = 0;
@@ -178,12 +179,12 @@ TEST_CASE("With wall bridges on, a wet bead on the floor forms a wall bridge, is
     for (int k = 0; k < 200; ++k) sim.advance();
     // the bridge took V_max,w and pulls the bead to the floor (f_max = 4 pi r sigma cos theta)
     CHECK_THAT(testing::film_of(sim, 1), WithinRel(film - v_max_w, 1e-14));
-    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+    CHECK(std::abs(liquid_drift(sim)) < 1e-15);
     // pull it off fast: the bridge ruptures and all of it returns to the film
     testing::set_velocity(sim, 1, Vec3(0, 0, 2.0));
     for (int k = 0; k < 400; ++k) sim.advance();
     CHECK_THAT(testing::film_of(sim, 1), WithinRel(film, 1e-14));
-    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+    CHECK(std::abs(liquid_drift(sim)) < 1e-15);
 }
 
 TEST_CASE("Beads that touch at the start get their bridges at once, in proportion to their films",
@@ -203,5 +204,5 @@ TEST_CASE("Beads that touch at the start get their bridges at once, in proportio
     CHECK_THAT(testing::film_of(sim, 2), WithinRel(b - v_max * b / (a + b), 1e-14));
     CHECK(testing::film_of(sim, 3) == c);
     CHECK(testing::bridge_volume(sim, 1, 3) <= 0.0);  // not listed (-1) or listed without a bridge (0)
-    CHECK(std::abs(sim.liquid_drift()) < 1e-15);
+    CHECK(std::abs(liquid_drift(sim)) < 1e-15);
 }

@@ -1,6 +1,7 @@
 // Liquid conservation and decomposition invariance with many simultaneous events (issue #3):
 // the same runs on one rank and on all ranks of the test must agree to the last bit, films,
 // bridge shares and all, and the total liquid must not drift.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "parallel/comm.hpp"
 #include "tests/support/sim_state.hpp"
@@ -86,14 +87,14 @@ StormRun run_storm(MPI_Comm comm, double film, Storm storm)
         owners.insert(parallel::allreduce(mine, parallel::Op::Max, comm));
     }
     out.owner_ranks_of_cluster = static_cast<int>(owners.size());
-    std::int64_t bridges = sim.total_liquid().bridge_count;
+    std::int64_t bridges = total_liquid(sim).bridge_count;
     for (int k = 0; k < 1500; ++k) {
         sim.advance();
-        const std::int64_t now = sim.total_liquid().bridge_count;
+        const std::int64_t now = total_liquid(sim).bridge_count;
         if (bridges - now == 8) ++out.steps_with_8_ruptures;
         bridges = now;
     }
-    out.drift = sim.liquid_drift();
+    out.drift = liquid_drift(sim);
     out.centre_film = testing::film_of(sim, first_id);
     out.kept_bridge = testing::bridge_volume(sim, first_id, first_id + 9);
     out.state = testing::gather_state(sim);
@@ -152,11 +153,11 @@ TEST_CASE("A wet sheared box keeps its liquid to 1e-12 over 20000 steps and matc
         for (long k = 1; k <= steps; ++k) {
             sim.advance();
             if (k % 1000 == 0) {
-                worst_drift = std::max(worst_drift, std::abs(sim.liquid_drift()));
+                worst_drift = std::max(worst_drift, std::abs(liquid_drift(sim)));
                 CHECK_FALSE(sim.audit().has_value());
             }
         }
-        bridges = sim.total_liquid().bridge_count;
+        bridges = total_liquid(sim).bridge_count;
         return testing::gather_state(sim);
     };
     double drift_ref = 0.0, drift = 0.0;

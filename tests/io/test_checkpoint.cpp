@@ -2,6 +2,7 @@
 // from it continues bit for bit like the run that never stopped, on the same and on a different
 // number of ranks, live contacts and liquid bridges included; bad files are refused on every
 // rank with one clear message; the rotation keeps the newest two; the stop flag reaches every rank.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "io/case_file.hpp"
 #include "io/checkpoint.hpp"
@@ -143,8 +144,8 @@ TEST_CASE("A restart continues bit for bit, live contacts and liquid bridges inc
         CHECK(testing::first_contact_difference(state, reference) == -1);
         CHECK(state.contacts.size() == reference.contacts.size());
     }
-    CHECK(std::abs(resumed.liquid_drift()) < 1e-12);
-    CHECK(resumed.liquid_drift() == straight.liquid_drift());
+    CHECK(std::abs(liquid_drift(resumed)) < 1e-12);
+    CHECK(liquid_drift(resumed) == liquid_drift(straight));
 
     // the checkpoint contents too
     const io::CheckpointState a = io::read_checkpoint(dir.file("straight_end.h5"), comm);
@@ -176,7 +177,7 @@ TEST_CASE("A checkpoint written on 2 ranks resumes on all ranks of the test (3: 
     drivers::Simulation resumed(spec, half, world);
     for (long k = k_steps / 2; k < k_steps; ++k) resumed.advance();
     const testing::RunState state = testing::gather_state(resumed);
-    const double drift = resumed.liquid_drift();
+    const double drift = liquid_drift(resumed);
 
     drivers::Simulation straight(spec, particles, world);
     for (long k = 0; k < k_steps; ++k) straight.advance();

@@ -1,6 +1,7 @@
 // Snapshots (issue #4): a collective snapshot holds every particle exactly once in global id
 // order with the values the ranks hold, and every live contact once; the id ordering works for
 // any spread of keys; the XDMF text lists the frames; series.h5 tables grow and resume.
+#include "drivers/measures.hpp"
 #include "drivers/simulation.hpp"
 #include "io/hdf5_common.hpp"
 #include "io/hdf5_series.hpp"
@@ -56,12 +57,12 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
 
     io::SnapshotSeries series(comm, dir.path());
     const io::SnapshotInfo info{sim.step(), sim.time(), sim.dt(), sim.wall_angle(), "# the case\n"};
-    series.write(7, sim.snapshot_particles(), sim.snapshot_contacts(), info);
+    series.write(7, sim.snapshot_particles(), snapshot_contacts(sim), info);
     CHECK(io::h5::last_write_was_collective());  // MPI-IO collective, not funnelled through one rank
     const testing::RunState state = testing::gather_state(sim);
-    const physics::LiquidTally liquid = sim.total_liquid();
+    const physics::LiquidTally liquid = total_liquid(sim);
     const auto n_alive = parallel::allreduce(static_cast<long>(sim.checkpoint_state().contacts.size()), parallel::Op::Sum, comm);
-    const auto n_touching = parallel::allreduce(static_cast<long>(sim.touching_contacts().size()), parallel::Op::Sum, comm);
+    const auto n_touching = parallel::allreduce(static_cast<long>(touching_contacts(sim).size()), parallel::Op::Sum, comm);
 
     if (rank == 0) {
         const std::string path = dir.file("snapshot_000007.h5");

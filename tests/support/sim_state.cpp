@@ -1,5 +1,6 @@
 #include "tests/support/sim_state.hpp"
 
+#include "drivers/measures.hpp"
 #include "drivers/scenario.hpp"
 #include "parallel/comm.hpp"
 #include "io/csv_particles.hpp"
@@ -69,7 +70,7 @@ RunState gather_state(const drivers::Simulation& sim)
         p.walls = s.wall_history[i];
         append(particles, p);
     }
-    for (const auto& [key, history] : sim.touching_contacts()) append(contacts, ContactState{key.first, key.second, history});
+    for (const auto& [key, history] : touching_contacts(sim)) append(contacts, ContactState{key.first, key.second, history});
     RunState state;
     state.particles = unpack_all<ParticleState>(parallel::gather_bytes(particles, 0, sim.comm()));
     state.contacts = unpack_all<ContactState>(parallel::gather_bytes(contacts, 0, sim.comm()));
@@ -182,7 +183,7 @@ std::vector<io::ParticleRecord> sheared_particles(const io::SimulationSpec& spec
 
 double bridge_volume(const drivers::Simulation& sim, GlobalId a, GlobalId b)
 {
-    const auto h = sim.contact_history(a, b);
+    const auto h = contact_history(sim, a, b);
     const double mine = !h ? -1.0 : (h->wet ? h->bridge_volume() : 0.0);
     return parallel::allreduce(mine, parallel::Op::Max, sim.comm());
 }

@@ -1,0 +1,131 @@
+// Measures of a running Simulation (see measures.hpp).
+#include "drivers/measures.hpp"
+
+#include "core/integrator.hpp"
+#include "parallel/comm.hpp"
+#include "physics/liquid_bridge.hpp"
+
+#include <algorithm>
+
+namespace wetdem::drivers {
+
+namespace {
+
+const std::vector<ContactHistory>& histories(const Simulation& sim) { return sim.contact_store().histories(); }
+
+}  // namespace
+
+double total_kinetic_energy(const Simulation& sim)
+{
+    return parallel::allreduce(kinetic_energy(sim.particles()), parallel::Op::Sum, sim.comm());
+}
+
+std::int64_t total_contacts(const Simulation& sim)
+{
+    const auto local = static_cast<std::int64_t>(physics::count_owned_contacts(sim.particles(), sim.neighbor_list(), histories(sim)));
+    return parallel::allreduce(local, parallel::Op::Sum, sim.comm());
+}
+
+physics::LiquidTally total_liquid(const Simulation& sim)
+{
+    physics::LiquidTally t = physics::tally_liquid(sim.particles(), sim.neighbor_list(), histories(sim));
+    std::vector<double> sums{t.film, t.bridges};
+    parallel::allreduce(sums, parallel::Op::Sum, sim.comm());
+    t.film = sums[0];
+    t.bridges = sums[1];
+    t.bridge_count = parallel::allreduce(t.bridge_count, parallel::Op::Sum, sim.comm());
+    return t;
+}
+
+double liquid_drift(const Simulation& sim) { return sim.liquid_drift(total_liquid(sim)); }
+
+std::vector<std::int64_t> bridge_volume_histogram(const Simulation& sim, int bins)
+{
+    std::vector<std::int64_t> counts(static_cast<std::size_t>(bins), 0);
+    if (sim.wet()) {
+        const ParticleStore& s = sim.particles();
+        const NeighborList& list = sim.neighbor_list();
+        for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+            const ContactHistory& h = histories(sim)[p];
+            if (!h.wet || s.is_ghost(list.first[p])) continue;
+            const double v_max = physics::bridge_max_volume(
+                *sim.liquid_params(), physics::bridge_radius(s.radius[list.first[p]], s.radius[list.second[p]]));
+            const double fraction = h.bridge_volume() / v_max;
+            ++counts[static_cast<std::size_t>(std::clamp(static_cast<int>(fraction * bins), 0, bins - 1))];
+        }
+    }
+    parallel::allreduce(counts, parallel::Op::Sum, sim.comm());
+    return counts;
+}
+
+double mean_bridge_force(const Simulation& sim)
+{
+    std::vector<double> sum_and_count{0.0, 0.0};
+    if (sim.wet()) {
+        const ParticleStore& s = sim.particles();
+        const NeighborList& list = sim.neighbor_list();
+        for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+            const ContactHistory& h = histories(sim)[p];
+            const std::uint32_t i = list.first[p], j = list.second[p];
+            if (!h.wet || s.is_ghost(i)) continue;
+            const double separation = sim.grid().minimum_image(s.x[j] - s.x[i]).norm() - s.radius[i] - s.radius[j];
+            const double R = physics::bridge_radius(s.radius[i], s.radius[j]);
+            sum_and_count[0] += physics::capillary_force(*sim.liquid_params(), R, h.bridge_volume(), separation);
+            sum_and_count[1] += 1.0;
+        }
+    }
+    parallel::allreduce(sum_and_count, parallel::Op::Sum, sim.comm());
+    return sum_and_count[1] > 0.0 ? sum_and_count[0] / sum_and_count[1] : 0.0;
+}
+
+physics::ParticleLiquid liquid_per_particle(const Simulation& sim)
+{
+    return physics::liquid_per_particle(sim.particles(), sim.neighbor_list(), histories(sim));
+}
+
+std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)
+{
+    const ParticleStore& s = sim.particles();
+    const NeighborList& list = sim.neighbor_list();
+    const physics::PairResults& results = sim.pair_results();
+    const bool have_forces = results.exerts_force.size() == list.num_pairs();  // not before the first step of a restart
+    std::vector<io::SnapshotContact> out;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        const ContactHistory& h = histories(sim)[p];
+        const std::uint32_t i = list.first[p], j = list.second[p];
+        if (!h.engaged() || s.is_ghost(i)) continue;
+        const Vec3 d = sim.grid().minimum_image(s.x[i] - s.x[j]);
+        const double dist = d.norm();
+        io::SnapshotContact c;
+        c.first = s.gid[i];
+        c.second = s.gid[j];
+        c.overlap = s.radius[i] + s.radius[j] - dist;
+        c.normal_force = have_forces && results.exerts_force[p] && dist > 0.0 ? results.value[p].force_on_first.dot(d) / dist : 0.0;
+        c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
+        out.push_back(c);
+    }
+    return out;
+}
+
+std::optional<ContactHistory> contact_history(const Simulation& sim, GlobalId a, GlobalId b)
+{
+    const ParticleStore& s = sim.particles();
+    const NeighborList& list = sim.neighbor_list();
+    const PairKey key{std::min(a, b), std::max(a, b)};
+    for (std::size_t p = 0; p < list.num_pairs(); ++p)
+        if (s.gid[list.first[p]] == key.first && s.gid[list.second[p]] == key.second) return histories(sim)[p];
+    return std::nullopt;
+}
+
+std::vector<std::pair<PairKey, ContactHistory>> touching_contacts(const Simulation& sim)
+{
+    const ParticleStore& s = sim.particles();
+    const NeighborList& list = sim.neighbor_list();
+    std::vector<std::pair<PairKey, ContactHistory>> out;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p)
+        if (histories(sim)[p].touching && !s.is_ghost(list.first[p]))
+            out.push_back({{s.gid[list.first[p]], s.gid[list.second[p]]}, histories(sim)[p]});
+    return out;
+}
+
+}  // namespace wetdem::drivers
