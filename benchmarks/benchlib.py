@@ -33,7 +33,7 @@ import sys
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 COLUMNS = ["code", "ranks", "rep", "steps", "particles", "loop_s", "ps_per_s",
            "date_utc", "load1", "start_state", "version", "command", "priority", "detail"]
-CODES = ["wetdem", "wetdem wet", "LIGGGHTS", "LAMMPS"]
+CODES = ["wetdem", "wetdem before", "wetdem wet", "wetdem wet before", "LIGGGHTS", "LAMMPS"]
 # benchmarks/scaling writes its section of RESULTS.md between these lines; report keeps it.
 SECTION_BEGIN = "<!-- benchmarks/scaling: begin -->"
 SECTION_END = "<!-- benchmarks/scaling: end -->"
@@ -276,6 +276,33 @@ def wet_cost(stats, k):
     return text
 
 
+def before_after_lines(stats, ranks):
+    """Markdown table of a before/after run (benchmarks/run --before): the current build's
+    throughput over the earlier build's, the ratio of the medians and, in brackets, min - max of
+    the ratios of the paired windows (window i of "before" ran right after window i of the
+    current build)."""
+    L = ["After / before (benchmarks/run --before): throughput of the current build over the build",
+         "before the change; 1.00 is no change, above 1 faster. In brackets min - max of the ratio",
+         "over the paired windows (each window of the earlier build ran right after the same window",
+         "of the current one).", "",
+         "| case | ranks | after | before | after / before |", "|---|---|---|---|---|"]
+    for case in ("wetdem", "wetdem wet"):
+        for k in ranks:
+            a, b = stats.get((case, k)), stats.get((case + " before", k))
+            if not a or not b:
+                continue
+            before = {r["rep"]: float(r["ps_per_s"]) for r in b["rows"]}
+            paired = [float(r["ps_per_s"]) / before[r["rep"]] for r in a["rows"]
+                      if r["rep"] in before and before[r["rep"]] > 0]
+            text = "%.3f" % (a["median"] / b["median"])
+            if paired:
+                text += " (%.3f - %.3f)" % (min(paired), max(paired))
+            print("after/before %-10s %d rank(s): %s" % (case, k, text))
+            L.append("| %s | %d | %s | %s | %s |" % ("dry" if case == "wetdem" else "wet", k,
+                                                    fmt(a["median"]), fmt(b["median"]), text))
+    return L + [""]
+
+
 def cmd_report(args):
     rows = read_tsv(args.tsv)
     meta = dict(kv.split("=", 1) for kv in args.meta)
@@ -406,6 +433,8 @@ def cmd_report(args):
     L.append("")
     ref = ", ".join("%s %d rank%s %.3g" % (c, k, "" if k == 1 else "s", v)
                     for (c, k), v in sorted(PEER_REFERENCE.items()))
+    if any(k[0].endswith(" before") for k in stats):
+        L += before_after_lines(stats, ranks)
     L.append("For reference, the peers' own steady-flow row (`../shared/peers/RESULTS.md`, t = 1.5 s,")
     L.append("one 20k-step window each): %s." % ref)
     L.append("")
