@@ -2,17 +2,18 @@
 // The per-particle fields, each declared once, on one line of WETDEM_PARTICLE_FIELDS below:
 //   type      element type of the column in ParticleStore (std::vector<type> member)
 //   member    name of that member
-//   name      name of its datasets (checkpoint: particles/<name>) and in messages
+//   name      name of its datasets (checkpoints and snapshots: /particles/<name>) and in messages
 //   unit      SI unit of its values ("" for ids)
 //   policies  where it travels or is saved (FieldPolicy bits):
 //               on_ghost_create  sent when a ghost copy is made (parallel/halo)
 //               on_ghost_update  sent to the ghost copies every step without a rebuild (parallel/halo)
 //               on_migrate       carried by a particle that changes owner rank (parallel/migration)
 //               in_checkpoint    written to and read from checkpoints (io/checkpoint)
+//               in_snapshot      written to snapshots and listed in snapshots.xmf (io/snapshot, io/xdmf)
 //   csv       its columns in final.csv, comma-separated ("" for none; io/final_csv)
 //   check     what a value read from a file must be (FieldCheck; io/checkpoint's value checks)
 // Everything that makes, moves or saves particles reads this list, so adding a field to the
-// store, the halo, migration, checkpoints and final.csv is one line here.
+// store, the halo, migration, checkpoints, snapshots and final.csv is one line here.
 #include "core/contact_history.hpp"
 #include "core/vec3.hpp"
 
@@ -30,6 +31,7 @@ enum FieldPolicy : std::uint32_t {
     on_ghost_update = 1u << 1,
     on_migrate = 1u << 2,
     in_checkpoint = 1u << 3,
+    in_snapshot = 1u << 4,
 };
 
 /// What a value read from a file must be (besides finite, which every value must be).
@@ -37,19 +39,19 @@ enum class FieldCheck { finite, positive, non_negative, wall_histories };
 
 // clang-format off
 #define WETDEM_PARTICLE_FIELDS(X) \
-    /* type             member         name                 unit       policies                                                         csv          check           */ \
-    X(GlobalId,        gid,           "id",                "",        on_ghost_create | on_migrate | in_checkpoint,                    "id",        finite)             \
-    X(Vec3,            x,             "position",          "m",       on_ghost_create | on_ghost_update | on_migrate | in_checkpoint,  "x,y,z",     finite)             \
-    X(Vec3,            v,             "velocity",          "m/s",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint,  "vx,vy,vz",  finite)             \
-    X(Vec3,            omega,         "angular_velocity",  "rad/s",   on_ghost_create | on_ghost_update | on_migrate | in_checkpoint,  "wx,wy,wz",  finite)             \
-    X(double,          radius,        "radius",            "m",       on_ghost_create | on_migrate | in_checkpoint,                    "radius",    positive)           \
-    X(double,          mass,          "mass",              "kg",      on_ghost_create | on_migrate | in_checkpoint,                    "",          positive)           \
-    X(double,          inertia,       "inertia",           "kg m^2",  on_ghost_create | on_migrate | in_checkpoint,                    "",          positive)           \
-    X(double,          film,          "film",              "m^3",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint,  "film",      non_negative)       \
-    X(WallHistorySet,  wall_history,  "wall_history",      "",        on_migrate | in_checkpoint,                                      "",          wall_histories)     \
-    X(Vec3,            force,         "force",             "N",       in_checkpoint,                                                   "",          finite)             \
-    X(Vec3,            torque,        "torque",            "N m",     in_checkpoint,                                                   "",          finite)             \
-    X(Vec3,            x_at_build,    "x_at_build",        "m",       in_checkpoint,                                                   "",          finite)
+    /* type             member         name                 unit       policies                                                                       csv          check           */ \
+    X(GlobalId,        gid,           "id",                "",        on_ghost_create | on_migrate | in_checkpoint | in_snapshot,                    "id",        finite)             \
+    X(Vec3,            x,             "position",          "m",       on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "x,y,z",     finite)             \
+    X(Vec3,            v,             "velocity",          "m/s",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "vx,vy,vz",  finite)             \
+    X(Vec3,            omega,         "angular_velocity",  "rad/s",   on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "wx,wy,wz",  finite)             \
+    X(double,          radius,        "radius",            "m",       on_ghost_create | on_migrate | in_checkpoint | in_snapshot,                    "radius",    positive)           \
+    X(double,          mass,          "mass",              "kg",      on_ghost_create | on_migrate | in_checkpoint,                                  "",          positive)           \
+    X(double,          inertia,       "inertia",           "kg m^2",  on_ghost_create | on_migrate | in_checkpoint,                                  "",          positive)           \
+    X(double,          film,          "film",              "m^3",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "film",      non_negative)       \
+    X(WallHistorySet,  wall_history,  "wall_history",      "",        on_migrate | in_checkpoint,                                                    "",          wall_histories)     \
+    X(Vec3,            force,         "force",             "N",       in_checkpoint | in_snapshot,                                                   "",          finite)             \
+    X(Vec3,            torque,        "torque",            "N m",     in_checkpoint,                                                                 "",          finite)             \
+    X(Vec3,            x_at_build,    "x_at_build",        "m",       in_checkpoint,                                                                 "",          finite)
 // clang-format on
 // force and torque are recomputed every step on owned particles; a checkpoint keeps them because
 // the first half-kick after a restart uses the forces of the last step. x_at_build is the position
