@@ -6,6 +6,7 @@
 #include "io/case_file.hpp"
 #include "io/disk_room.hpp"
 #include "io/hdf5_common.hpp"
+#include "io/particle_columns.hpp"
 #include "io/root_status.hpp"
 #include "io/snapshot_order.hpp"
 #include "parallel/comm.hpp"
@@ -139,11 +140,6 @@ void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& s
 
 // ---- one particle field as datasets, by its type (core/particle_fields.hpp) ----
 
-/// Trailing dataset shape of one row of a field (after the particle index).
-std::vector<hsize_t> row_shape(const std::vector<GlobalId>&, hsize_t) { return {}; }
-std::vector<hsize_t> row_shape(const std::vector<double>&, hsize_t) { return {}; }
-std::vector<hsize_t> row_shape(const std::vector<Vec3>&, hsize_t) { return {3}; }
-
 /// The datasets of a field, relative to /particles, with their trailing shapes (wall histories: a group).
 template <class T>
 std::vector<std::pair<std::string, std::vector<hsize_t>>> field_datasets(const FieldInfo& f, const std::vector<T>& column,
@@ -154,16 +150,8 @@ std::vector<std::pair<std::string, std::vector<hsize_t>>> field_datasets(const F
         return {{g + "tangential_spring", {walls, 3}}, {g + "rolling_spring", {walls, 3}}, {g + "share_first", {walls}},
                 {g + "share_second", {walls}}, {g + "flags", {walls}}};
     } else {
-        return {{f.name, row_shape(column, walls)}};
+        return {{f.name, row_shape(column)}};
     }
-}
-
-std::vector<double> flat(const std::vector<Vec3>& column)
-{
-    std::vector<double> out(3 * column.size());
-    for (std::size_t i = 0; i < column.size(); ++i)
-        for (int c = 0; c < 3; ++c) out[3 * i + static_cast<std::size_t>(c)] = column[i][c];
-    return out;
 }
 
 /// Writes one field's rows of this rank (block `rows`) into group g. Collective.
@@ -178,10 +166,8 @@ void write_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, cons
         for (std::size_t i = 0; i < column.size(); ++i)
             for (std::size_t j = 0; j < walls; ++j) history.set(i * walls + j, plain(column[i][j]));
         write_histories(w.get(), rows, {walls}, history, comm, status);
-    } else if constexpr (std::is_same_v<T, Vec3>) {
-        h5::write_rows(g, f.name, rows, row_shape(column, walls), flat(column).data(), f.unit, comm, status);
     } else {
-        h5::write_rows(g, f.name, rows, row_shape(column, walls), column.data(), f.unit, comm, status);
+        write_plain_field(g, f, column, rows, comm, status);
     }
 }
 
@@ -199,10 +185,10 @@ void read_field(hid_t g, const FieldInfo& f, std::vector<T>& column, const RowBl
             for (std::size_t j = 0; j < walls; ++j) column[i][j] = history.get(i * walls + j);
     } else if constexpr (std::is_same_v<T, Vec3>) {
         std::vector<double> values(3 * column.size());
-        h5::read_rows(g, f.name, rows, row_shape(column, walls), values.data(), comm, status);
+        h5::read_rows(g, f.name, rows, row_shape(column), values.data(), comm, status);
         for (std::size_t i = 0; i < column.size(); ++i) column[i] = Vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
     } else {
-        h5::read_rows(g, f.name, rows, row_shape(column, walls), column.data(), comm, status);
+        h5::read_rows(g, f.name, rows, row_shape(column), column.data(), comm, status);
     }
 }
 
@@ -402,15 +388,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     if (state.walls < 0 || state.walls > k_max_walls)
         throw std::invalid_argument("write_checkpoint: walls = " + std::to_string(state.walls) + " is out of range");
     const auto walls = static_cast<std::size_t>(state.walls);
-    const CheckpointParticles& s = state.particles;
-    std::vector<ParticleRow> prows(s.size());
-    std::vector<std::byte> packed;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        packed.clear();
-        s.pack(i, in_checkpoint, packed);
-        prows[i].id = s.gid[i];
-        std::memcpy(prows[i].fields, packed.data(), sizeof prows[i].fields);
-    }
+    const std::vector<ParticleRow> prows = packed_rows<in_checkpoint, ParticleRow>(state.particles);
     std::vector<ContactRow> crows(state.contacts.size());
     for (std::size_t k = 0; k < crows.size(); ++k)
         crows[k] = {state.contacts[k].first, state.contacts[k].second, plain(state.contacts[k].history)};
@@ -460,9 +438,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "initial_id_checksum", state.initial_id_checksum, status);
     {
         h5::Handle g = h5::create_group(root, "particles", status);
-        ParticleStore sorted;  // this rank's block of the id order
-        sorted.resize_owned(p.size());
-        for (std::size_t k = 0; k < p.size(); ++k) sorted.unpack(k, in_checkpoint, p[k].fields, 0);
+        const ParticleStore sorted = unpacked_store<in_checkpoint>(p);  // this rank's block of the id order
         sorted.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
             write_field(g.get(), f, column, pb, walls, comm, status);
         });
