@@ -73,15 +73,14 @@ ParticleFlow Observer::particle_flow(const Simulation& sim) const
     return flow;
 }
 
-void Observer::fill_snapshot(std::vector<io::SnapshotParticle>& rows, const ParticleFlow& flow)
+io::SnapshotDerived Observer::snapshot_derived(const ParticleFlow& flow)
 {
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        for (int c = 0; c < 3; ++c) rows[i].flow_velocity[c] = flow.phi[i][c];
-        rows[i].flow_speed = flow.phi[i].norm();
-        rows[i].granular_temperature = flow.temperature[i];
-        rows[i].liquid = flow.liquid.liquid[i];
-        rows[i].bridges = flow.liquid.bridges[i];
-    }
+    io::SnapshotDerived d;
+    d.liquid = flow.liquid.liquid;
+    d.flow_velocity = flow.phi;
+    d.granular_temperature = flow.temperature;
+    d.bridges.assign(flow.liquid.bridges.begin(), flow.liquid.bridges.end());
+    return d;
 }
 
 bool Observer::map_sample_due(const Simulation& sim) const

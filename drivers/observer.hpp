@@ -42,8 +42,8 @@ public:
     /// Per-particle observables now. Collective.
     [[nodiscard]] ParticleFlow particle_flow(const Simulation& sim) const;
 
-    /// Adds the snapshot's flow fields (rows in store order, from Simulation::snapshot_particles).
-    static void fill_snapshot(std::vector<io::SnapshotParticle>& rows, const ParticleFlow& flow);
+    /// The snapshot's per-particle values that are not store fields, from `flow` (store order).
+    [[nodiscard]] static io::SnapshotDerived snapshot_derived(const ParticleFlow& flow);
 
     /// Whether the maps take a sample at this step (the same answer on every rank).
     [[nodiscard]] bool map_sample_due(const Simulation& sim) const;

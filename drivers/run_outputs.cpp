@@ -144,9 +144,7 @@ void RunOutputs::write_snapshot(const ParticleFlow& flow)
     const io::SimulationSpec& spec = plan_.spec;
     const io::SnapshotInfo info{sim_.step(), sim_.time(), spec.time.dt, sim_.wall_angle(), spec.case_text};
     const std::int64_t index = sim_.step() / snapshot_every_;
-    std::vector<io::SnapshotParticle> rows = sim_.snapshot_particles();
-    Observer::fill_snapshot(rows, flow);
-    snapshots_.write(index, rows, sim_.snapshot_contacts(), info);
+    snapshots_.write(index, sim_.particles(), Observer::snapshot_derived(flow), sim_.snapshot_contacts(), info);
     cost_.snapshot_seconds += wall_clock() - t0;
     ++cost_.snapshots;
     if (rank_ == 0) cost_.snapshot_bytes = file_size(out_dir_ + "/" + io::SnapshotSeries::file_name(index));

@@ -156,9 +156,6 @@ public:
     /// the caller. Collective (the migration totals).
     [[nodiscard]] io::CheckpointState checkpoint_state() const;
 
-    /// Snapshot rows of the owned particles (liquid: liquid_per_particle(); the flow fields are
-    /// left to drivers/observer.hpp).
-    [[nodiscard]] std::vector<io::SnapshotParticle> snapshot_particles() const;
     /// Snapshot rows of the touching or bridged pairs whose lower-gid particle is owned; the
     /// normal force is the pair force of the last step along the centre line (> 0 repulsive).
     [[nodiscard]] std::vector<io::SnapshotContact> snapshot_contacts() const;

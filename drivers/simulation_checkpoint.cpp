@@ -1,7 +1,8 @@
 // The checkpoint side of a Simulation: restore() resumes a run from a checkpoint read by
 // io::read_checkpoint (any number of ranks wrote it, any number reads it), checkpoint_state()
-// gives what a checkpoint holds of this rank, and the snapshot rows of the owned particles and
-// contacts (io/snapshot.hpp). The time step itself is in drivers/simulation.cpp.
+// gives what a checkpoint holds of this rank, and the snapshot rows of the contacts
+// (io/snapshot.hpp; a snapshot takes the particles from the store). The time step itself is in
+// drivers/simulation.cpp.
 #include "drivers/simulation.hpp"
 
 #include "parallel/comm.hpp"
@@ -127,26 +128,6 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.particles = store_;
     out.particles.clear_ghosts();
     for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
-    return out;
-}
-
-std::vector<io::SnapshotParticle> Simulation::snapshot_particles() const
-{
-    const std::vector<double> liquid = liquid_per_particle().liquid;
-    std::vector<io::SnapshotParticle> out(store_.num_owned());
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        io::SnapshotParticle& r = out[i];
-        r.id = store_.gid[i];
-        for (int c = 0; c < 3; ++c) {
-            r.position[c] = store_.x[i][c];
-            r.velocity[c] = store_.v[i][c];
-            r.angular_velocity[c] = store_.omega[i][c];
-            r.force[c] = store_.force[i][c];
-        }
-        r.radius = store_.radius[i];
-        r.film = store_.film[i];
-        r.liquid = liquid[i];
-    }
     return out;
 }
 

@@ -1,7 +1,9 @@
-// Collective snapshot files in global id order and the XDMF series beside them (see snapshot.hpp).
+// Collective snapshot files in global id order and the XDMF series beside them (see snapshot.hpp):
+// the in_snapshot fields of the particle registry, generically, then the derived values.
 #include "io/snapshot.hpp"
 
 #include "io/disk_room.hpp"
+#include "io/particle_columns.hpp"
 #include "io/root_status.hpp"
 #include "io/snapshot_order.hpp"
 #include "parallel/comm.hpp"
@@ -10,44 +12,133 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
+#include <type_traits>
 
 namespace wetdem::io {
 
 namespace {
 
+using h5::RowBlock;
+
 constexpr const char* k_units =
     "SI: m, s, kg, N, N m; velocity m/s, angular velocity rad/s, liquid volumes m^3, angles rad";
 
-/// Column `member` (n_components doubles at byte offset `at`) of sorted rows.
-template <class Row>
-std::vector<double> column(const std::vector<Row>& rows, std::size_t at, int n_components)
+// every snapshot field of the registry is one dataset of rows (a wall history would be a group)
+#define WETDEM_CHECK_SNAPSHOT_FIELD(type, member, name, unit, policies, csv, check)                    \
+    static_assert((static_cast<std::uint32_t>(policies) & in_snapshot) == 0 || is_plain_field<type>, \
+                  "snapshot field '" name "' is not an id, a number or a vector");
+WETDEM_PARTICLE_FIELDS(WETDEM_CHECK_SNAPSHOT_FIELD)
+#undef WETDEM_CHECK_SNAPSHOT_FIELD
+
+/// One owned particle: its in_snapshot fields as bytes behind its id (the sort key), then its
+/// values that are not store fields (SnapshotDerived, and |flow_velocity|).
+struct ParticleRow {
+    std::uint64_t id;
+    std::byte fields[ParticleStore::bytes_per_particle(in_snapshot)];
+    double liquid;
+    double flow_velocity[3];
+    double flow_speed;
+    double granular_temperature;
+    std::int64_t bridges;
+};
+
+/// \throws std::invalid_argument unless `d` holds one value per owned particle of `particles`.
+void check_derived(const ParticleStore& particles, const SnapshotDerived& d)
 {
-    std::vector<double> out(rows.size() * static_cast<std::size_t>(n_components));
+    const std::size_t n = particles.num_owned();
+    if (d.liquid.size() != n || d.flow_velocity.size() != n || d.granular_temperature.size() != n || d.bridges.size() != n)
+        throw std::invalid_argument("write_snapshot: the derived values are not one per owned particle (" + std::to_string(n) +
+                                    ")");
+}
+
+/// The rows of the owned particles, in store order.
+std::vector<ParticleRow> particle_rows(const ParticleStore& particles, const SnapshotDerived& d)
+{
+    check_derived(particles, d);
+    std::vector<ParticleRow> rows = packed_rows<in_snapshot, ParticleRow>(particles);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        ParticleRow& r = rows[i];
+        r.liquid = d.liquid[i];
+        for (int c = 0; c < 3; ++c) r.flow_velocity[c] = d.flow_velocity[i][c];
+        r.flow_speed = d.flow_velocity[i].norm();
+        r.granular_temperature = d.granular_temperature[i];
+        r.bridges = d.bridges[i];
+    }
+    return rows;
+}
+
+/// Column of sorted rows: n_components values of type T at byte offset `at` of each row.
+template <class T, class Row>
+std::vector<T> column(const std::vector<Row>& rows, std::size_t at, int n_components)
+{
+    const auto n = static_cast<std::size_t>(n_components);
+    std::vector<T> out(rows.size() * n);
     for (std::size_t k = 0; k < rows.size(); ++k)
-        std::memcpy(&out[k * static_cast<std::size_t>(n_components)], reinterpret_cast<const char*>(&rows[k]) + at,
-                    sizeof(double) * static_cast<std::size_t>(n_components));
+        std::memcpy(&out[k * n], reinterpret_cast<const char*>(&rows[k]) + at, sizeof(T) * n);
     return out;
 }
 
-}  // namespace
-
-SnapshotCounts write_snapshot(const std::string& path, const std::vector<SnapshotParticle>& particles,
-                              const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info, MPI_Comm comm)
+/// Writes one in_snapshot store field: ids as int64 (as the XDMF Int attribute reads them), the
+/// others as checkpoints write them. Collective.
+template <class T>
+void write_stored_field(hid_t g, const FieldInfo& f, const std::vector<T>& values, const RowBlock& rows, MPI_Comm comm,
+                        h5::H5Status& status)
 {
-    // 1. global id order: rank r holds a contiguous piece (snapshot_order.hpp)
-    h5::RowBlock prow, crow;
-    const auto p = order_by_key(particles, [](const SnapshotParticle& r) { return OrderKey{r.id, 0}; }, prow, comm);
-    const auto c = order_by_key(contacts, [](const SnapshotContact& r) { return OrderKey{r.first, r.second}; }, crow, comm);
+    if constexpr (std::is_same_v<T, GlobalId>) {
+        const std::vector<std::int64_t> ids(values.begin(), values.end());
+        h5::write_rows(g, f.name, rows, row_shape(values), ids.data(), f.unit, comm, status);
+    } else if constexpr (is_plain_field<T>) {
+        write_plain_field(g, f, values, rows, comm, status);
+    }  // no other type is in_snapshot (checked above)
+}
 
-    // 2. one file, every rank writes its rows of every dataset with one collective call
-    h5::H5Status status;
-    const std::uint64_t size_bound = prow.total * (sizeof(SnapshotParticle) + 2 * sizeof(std::int64_t)) +
-                                     crow.total * (sizeof(SnapshotContact) + 2 * sizeof(std::int64_t)) +
-                                     info.case_text.size() + k_hdf5_metadata_allowance;
-    h5::Handle file = h5::create_parallel_file(path, size_bound, comm, status);
-    status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
+/// The values that are not store fields, and the Polyvertex connectivity. Collective.
+void write_derived(hid_t g, const std::vector<ParticleRow>& p, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::write_rows(g, "liquid", rows, {}, column<double>(p, offsetof(ParticleRow, liquid), 1).data(), "m^3", comm, status);
+    h5::write_rows(g, "flow_velocity", rows, {3}, column<double>(p, offsetof(ParticleRow, flow_velocity), 3).data(), "m/s", comm,
+                   status);
+    h5::write_rows(g, "flow_speed", rows, {}, column<double>(p, offsetof(ParticleRow, flow_speed), 1).data(), "m/s", comm, status);
+    h5::write_rows(g, "granular_temperature", rows, {}, column<double>(p, offsetof(ParticleRow, granular_temperature), 1).data(),
+                   "m^2/s^2", comm, status);
+    h5::write_rows(g, "bridges", rows, {}, column<std::int64_t>(p, offsetof(ParticleRow, bridges), 1).data(), "", comm, status);
+    std::vector<std::int64_t> vertex(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) vertex[k] = static_cast<std::int64_t>(rows.offset + k);
+    h5::write_rows(g, "vertex", rows, {}, vertex.data(), "", comm, status);
+}
 
-    const hid_t root = file.get();
+/// /particles from this rank's block of the id order. Collective.
+void write_particles(hid_t root, const std::vector<ParticleRow>& p, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::Handle g = h5::create_group(root, "particles", status);
+    const ParticleStore sorted = unpacked_store<in_snapshot>(p);
+    sorted.for_each_field(in_snapshot, [&](const FieldInfo& f, const auto& values) {
+        write_stored_field(g.get(), f, values, rows, comm, status);
+    });
+    write_derived(g.get(), p, rows, comm, status);
+}
+
+/// /contacts from this rank's block of the key order. Collective.
+void write_contacts(hid_t root, const std::vector<SnapshotContact>& c, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::Handle g = h5::create_group(root, "contacts", status);
+    std::vector<std::int64_t> ids(2 * c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        ids[2 * k] = static_cast<std::int64_t>(c[k].first);
+        ids[2 * k + 1] = static_cast<std::int64_t>(c[k].second);
+    }
+    h5::write_rows(g.get(), "ids", rows, {2}, ids.data(), "", comm, status);
+    h5::write_rows(g.get(), "overlap", rows, {}, column<double>(c, offsetof(SnapshotContact, overlap), 1).data(), "m", comm, status);
+    h5::write_rows(g.get(), "normal_force", rows, {}, column<double>(c, offsetof(SnapshotContact, normal_force), 1).data(), "N",
+                   comm, status);
+    h5::write_rows(g.get(), "bridge_volume", rows, {}, column<double>(c, offsetof(SnapshotContact, bridge_volume), 1).data(),
+                   "m^3", comm, status);
+}
+
+void write_root_attributes(hid_t root, const SnapshotInfo& info, const RowBlock& prow, const RowBlock& crow, MPI_Comm comm,
+                           h5::H5Status& status)
+{
     h5::write_attribute(root, "creator", std::string("wetdem"), status);
     h5::write_attribute(root, "kind", std::string("snapshot"), status);
     h5::write_attribute(root, "format_version", k_snapshot_format_version, status);
@@ -61,49 +152,30 @@ SnapshotCounts write_snapshot(const std::string& path, const std::vector<Snapsho
     h5::write_attribute(root, "particles", static_cast<std::uint64_t>(prow.total), status);
     h5::write_attribute(root, "contacts", static_cast<std::uint64_t>(crow.total), status);
     h5::write_attribute(root, "ranks", static_cast<std::int64_t>(parallel::size(comm)), status);
+}
 
-    {
-        h5::Handle g = h5::create_group(root, "particles", status);
-        std::vector<std::int64_t> ids(p.size()), vertex(p.size());
-        for (std::size_t k = 0; k < p.size(); ++k) {
-            ids[k] = static_cast<std::int64_t>(p[k].id);
-            vertex[k] = static_cast<std::int64_t>(prow.offset + k);
-        }
-        h5::write_rows(g.get(), "id", prow, {}, ids.data(), "", comm, status);
-        const std::vector<hsize_t> vec{3};
-        h5::write_rows(g.get(), "position", prow, vec, column(p, offsetof(SnapshotParticle, position), 3).data(), "m", comm, status);
-        h5::write_rows(g.get(), "velocity", prow, vec, column(p, offsetof(SnapshotParticle, velocity), 3).data(), "m/s", comm, status);
-        h5::write_rows(g.get(), "angular_velocity", prow, vec, column(p, offsetof(SnapshotParticle, angular_velocity), 3).data(),
-                       "rad/s", comm, status);
-        h5::write_rows(g.get(), "force", prow, vec, column(p, offsetof(SnapshotParticle, force), 3).data(), "N", comm, status);
-        h5::write_rows(g.get(), "radius", prow, {}, column(p, offsetof(SnapshotParticle, radius), 1).data(), "m", comm, status);
-        h5::write_rows(g.get(), "film", prow, {}, column(p, offsetof(SnapshotParticle, film), 1).data(), "m^3", comm, status);
-        h5::write_rows(g.get(), "liquid", prow, {}, column(p, offsetof(SnapshotParticle, liquid), 1).data(), "m^3", comm, status);
-        h5::write_rows(g.get(), "flow_velocity", prow, vec, column(p, offsetof(SnapshotParticle, flow_velocity), 3).data(),
-                       "m/s", comm, status);
-        h5::write_rows(g.get(), "flow_speed", prow, {}, column(p, offsetof(SnapshotParticle, flow_speed), 1).data(), "m/s",
-                       comm, status);
-        h5::write_rows(g.get(), "granular_temperature", prow, {},
-                       column(p, offsetof(SnapshotParticle, granular_temperature), 1).data(), "m^2/s^2", comm, status);
-        std::vector<std::int64_t> bridges(p.size());
-        for (std::size_t k = 0; k < p.size(); ++k) bridges[k] = p[k].bridges;
-        h5::write_rows(g.get(), "bridges", prow, {}, bridges.data(), "", comm, status);
-        h5::write_rows(g.get(), "vertex", prow, {}, vertex.data(), "", comm, status);
-    }
-    {
-        h5::Handle g = h5::create_group(root, "contacts", status);
-        std::vector<std::int64_t> ids(2 * c.size());
-        for (std::size_t k = 0; k < c.size(); ++k) {
-            ids[2 * k] = static_cast<std::int64_t>(c[k].first);
-            ids[2 * k + 1] = static_cast<std::int64_t>(c[k].second);
-        }
-        h5::write_rows(g.get(), "ids", crow, {2}, ids.data(), "", comm, status);
-        h5::write_rows(g.get(), "overlap", crow, {}, column(c, offsetof(SnapshotContact, overlap), 1).data(), "m", comm, status);
-        h5::write_rows(g.get(), "normal_force", crow, {}, column(c, offsetof(SnapshotContact, normal_force), 1).data(), "N",
-                       comm, status);
-        h5::write_rows(g.get(), "bridge_volume", crow, {}, column(c, offsetof(SnapshotContact, bridge_volume), 1).data(),
-                       "m^3", comm, status);
-    }
+}  // namespace
+
+SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& particles, const SnapshotDerived& derived,
+                              const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info, MPI_Comm comm)
+{
+    // 1. global id order: rank r holds a contiguous piece (snapshot_order.hpp)
+    RowBlock prow, crow;
+    const std::vector<ParticleRow> rows = particle_rows(particles, derived);
+    const auto p = order_by_key(rows, [](const ParticleRow& r) { return OrderKey{r.id, 0}; }, prow, comm);
+    const auto c = order_by_key(contacts, [](const SnapshotContact& r) { return OrderKey{r.first, r.second}; }, crow, comm);
+
+    // 2. one file, every rank writes its rows of every dataset with one collective call
+    h5::H5Status status;
+    const std::uint64_t size_bound = prow.total * (sizeof(ParticleRow) + 2 * sizeof(std::int64_t)) +
+                                     crow.total * (sizeof(SnapshotContact) + 2 * sizeof(std::int64_t)) +
+                                     info.case_text.size() + k_hdf5_metadata_allowance;
+    h5::Handle file = h5::create_parallel_file(path, size_bound, comm, status);
+    status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
+
+    write_root_attributes(file.get(), info, prow, crow, comm, status);
+    write_particles(file.get(), p, prow, comm, status);
+    write_contacts(file.get(), c, crow, comm, status);
     status.check(file.close(), "closing the file");
     status.agree(comm, "snapshot '" + path + "'");
     return {prow.total, crow.total};
@@ -121,11 +193,11 @@ std::string SnapshotSeries::file_name(std::int64_t index)
     return name;
 }
 
-void SnapshotSeries::write(std::int64_t index, const std::vector<SnapshotParticle>& particles,
+void SnapshotSeries::write(std::int64_t index, const ParticleStore& particles, const SnapshotDerived& derived,
                            const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info)
 {
     const std::string name = file_name(index);
-    const SnapshotCounts counts = write_snapshot(dir_ + "/" + name, particles, contacts, info, comm_);
+    const SnapshotCounts counts = write_snapshot(dir_ + "/" + name, particles, derived, contacts, info, comm_);
     std::string error;
     if (parallel::rank(comm_) == 0) {
         // a rewritten snapshot (same step after a restart) replaces its old entry

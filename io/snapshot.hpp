@@ -4,15 +4,20 @@
 // snapshots.xmf beside them (rewritten by rank 0 after each snapshot) so that ParaView opens the
 // series as points with their fields over time.
 //
-// File layout (units SI; every dataset has a "units" and a "checksum" attribute):
+// File layout (units SI; every dataset has a "checksum" attribute and, unless it holds ids or
+// counts, a "units" attribute):
 //   /                      attributes: creator = "wetdem", kind = "snapshot", format_version,
 //                          time (s), step, dt (s), wall_angle (rad), units, case_text,
 //                          particles, contacts (counts), ranks (that wrote it),
 //                          wetdem_version, git_commit (of the binary, core/build_info.hpp)
+//   /particles/<name>      every store field whose policies include in_snapshot
+//                          (core/particle_fields.hpp), named and with units as declared there:
+//                          a vector (N, 3) double, a number (N) double, the id (N) int64. Today:
 //   /particles/id          (N)    int64, ascending
 //   /particles/position    (N, 3) m            /particles/velocity          (N, 3) m/s
 //   /particles/angular_velocity (N, 3) rad/s   /particles/force             (N, 3) N
 //   /particles/radius      (N)    m            /particles/film              (N)    m^3
+//                          and the values that are not store fields (SnapshotDerived):
 //   /particles/liquid      (N)    m^3, film + half of each of its bridges (+ its wall bridges)
 //   /particles/bridges     (N)    int64, its particle-particle liquid bridges
 //   /particles/flow_velocity (N, 3) m/s, phi = v - Omega x x (drum frame; Omega = 0 for a box)
@@ -24,6 +29,11 @@
 //   /contacts/normal_force (M)    N, the pair force of the last step along the centre line
 //                                 (contact + damping + capillary; > 0 repulsive)
 //   /contacts/bridge_volume (M)   m^3 (0: dry)
+// snapshots.xmf shows every /particles dataset but vertex and position (the connectivity and
+// the geometry) as an attribute of the points (io/xdmf.cpp).
+// A store field joins the snapshots, as a dataset and as an XDMF attribute, by taking in_snapshot
+// on its line of core/particle_fields.hpp.
+#include "core/particle_store.hpp"
 #include "io/hdf5_common.hpp"
 #include "io/xdmf.hpp"
 
@@ -35,20 +45,13 @@
 
 namespace wetdem::io {
 
-/// One particle row of a snapshot (any order on input).
-struct SnapshotParticle {
-    std::uint64_t id = 0;
-    double position[3] = {0, 0, 0};
-    double velocity[3] = {0, 0, 0};
-    double angular_velocity[3] = {0, 0, 0};
-    double force[3] = {0, 0, 0};
-    double radius = 0.0;
-    double film = 0.0;
-    double liquid = 0.0;
-    double flow_velocity[3] = {0, 0, 0};
-    double flow_speed = 0.0;
-    double granular_temperature = 0.0;
-    std::int64_t bridges = 0;
+/// The per-particle values of a snapshot that are not store fields: one per owned particle, in
+/// store order (the flow speed is |flow_velocity|).
+struct SnapshotDerived {
+    std::vector<double> liquid;                ///< m^3, film + half of each of its bridges
+    std::vector<Vec3> flow_velocity;           ///< m/s, phi = v - Omega x x
+    std::vector<double> granular_temperature;  ///< m^2/s^2
+    std::vector<std::int64_t> bridges;         ///< its particle-particle liquid bridges
 };
 
 /// One contact row (each contact given by one rank only).
@@ -70,12 +73,15 @@ struct SnapshotInfo {
 
 inline constexpr std::int64_t k_snapshot_format_version = 2;  ///< 2: flow fields and bridges added
 
-/// Writes one snapshot file collectively. Returns the global particle and contact counts.
-/// \throws OutputError on every rank when the file cannot be written.
+/// Writes one snapshot file collectively: the owned particles of `particles` (ghosts are left
+/// out) with `derived` (its rows: those particles), and `contacts`. Returns the global particle
+/// and contact counts.
+/// \throws OutputError on every rank when the file cannot be written; std::invalid_argument when
+/// `derived` does not hold one value per owned particle.
 struct SnapshotCounts {
     std::uint64_t particles = 0, contacts = 0;
 };
-SnapshotCounts write_snapshot(const std::string& path, const std::vector<SnapshotParticle>& particles,
+SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& particles, const SnapshotDerived& derived,
                               const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info, MPI_Comm comm);
 
 /// The snapshots of a run: file names, the HDF5 files and snapshots.xmf.
@@ -87,7 +93,7 @@ public:
 
     /// Writes snapshot number `index` (file snapshot_<index, 6 digits>.h5) and rewrites
     /// snapshots.xmf. Collective. \throws OutputError on every rank.
-    void write(std::int64_t index, const std::vector<SnapshotParticle>& particles,
+    void write(std::int64_t index, const ParticleStore& particles, const SnapshotDerived& derived,
                const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info);
 
     [[nodiscard]] const std::vector<XdmfFrame>& frames() const noexcept { return frames_; }

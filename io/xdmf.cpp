@@ -1,7 +1,9 @@
 // XDMF 3 text of a snapshot series and its atomic rewrite (see xdmf.hpp), and the scan of the
-// snapshots already present in an output directory (after a restart).
+// snapshots already present in an output directory (after a restart). The attributes are the
+// in_snapshot fields of the particle registry (core/particle_fields.hpp) and the derived values.
 #include "io/xdmf.hpp"
 
+#include "core/particle_store.hpp"
 #include "io/hdf5_common.hpp"
 
 #include <algorithm>
@@ -10,33 +12,54 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 #include <regex>
+#include <type_traits>
+#include <vector>
 
 namespace wetdem::io {
 
 namespace {
 
+constexpr const char* k_geometry = "position";  ///< the in_snapshot field that places the points
+
 struct FieldEntry {
-    const char* name;      ///< attribute name shown in ParaView
-    const char* dataset;   ///< dataset under /particles
+    const char* name;      ///< attribute name shown in ParaView, and its dataset under /particles
     const char* type;      ///< XDMF AttributeType
     int components;
     const char* number;    ///< XDMF NumberType
 };
 
-constexpr FieldEntry k_fields[] = {
-    {"id", "id", "Scalar", 1, "Int"},
-    {"velocity", "velocity", "Vector", 3, "Float"},
-    {"angular_velocity", "angular_velocity", "Vector", 3, "Float"},
-    {"force", "force", "Vector", 3, "Float"},
-    {"radius", "radius", "Scalar", 1, "Float"},
-    {"film", "film", "Scalar", 1, "Float"},
-    {"liquid", "liquid", "Scalar", 1, "Float"},
-    {"bridges", "bridges", "Scalar", 1, "Int"},
-    {"flow_velocity", "flow_velocity", "Vector", 3, "Float"},
-    {"flow_speed", "flow_speed", "Scalar", 1, "Float"},
-    {"granular_temperature", "granular_temperature", "Scalar", 1, "Float"},
+/// The snapshot's values that are not store fields (io/snapshot.hpp, SnapshotDerived).
+constexpr FieldEntry k_derived_fields[] = {
+    {"liquid", "Scalar", 1, "Float"},
+    {"bridges", "Scalar", 1, "Int"},
+    {"flow_velocity", "Vector", 3, "Float"},
+    {"flow_speed", "Scalar", 1, "Float"},
+    {"granular_temperature", "Scalar", 1, "Float"},
 };
+
+/// The attribute of a store field, by its type: vectors, ids, numbers.
+template <class T>
+FieldEntry stored_field(const FieldInfo& f, const std::vector<T>&)
+{
+    if constexpr (std::is_same_v<T, Vec3>) return {f.name, "Vector", 3, "Float"};
+    else if constexpr (std::is_same_v<T, GlobalId>) return {f.name, "Scalar", 1, "Int"};
+    else return {f.name, "Scalar", 1, "Float"};
+}
+
+/// The attributes of every frame: the in_snapshot fields of the particle registry but the
+/// geometry, in registry order, then the derived values.
+std::vector<FieldEntry> attribute_fields()
+{
+    std::vector<FieldEntry> out;
+    const ParticleStore no_particles;
+    no_particles.for_each_field(in_snapshot, [&out](const FieldInfo& f, const auto& column) {
+        if (std::strcmp(f.name, k_geometry) != 0) out.push_back(stored_field(f, column));
+    });
+    out.insert(out.end(), std::begin(k_derived_fields), std::end(k_derived_fields));
+    return out;
+}
 
 std::string dims(std::uint64_t n, int components)
 {
@@ -60,6 +83,7 @@ std::string number_text(double x)
 
 std::string xdmf_text(const std::vector<XdmfFrame>& frames)
 {
+    const std::vector<FieldEntry> attributes = attribute_fields();
     std::string x;
     x += "<?xml version=\"1.0\" ?>\n";
     x += "<!-- wetdem snapshot series: open this file in ParaView (Xdmf3 reader); data in the .h5 files beside it -->\n";
@@ -74,11 +98,11 @@ std::string xdmf_text(const std::vector<XdmfFrame>& frames)
         x += "          " + data_item(f, "vertex", 1, "Int") + "\n";
         x += "        </Topology>\n";
         x += "        <Geometry GeometryType=\"XYZ\">\n";
-        x += "          " + data_item(f, "position", 3, "Float") + "\n";
+        x += "          " + data_item(f, k_geometry, 3, "Float") + "\n";
         x += "        </Geometry>\n";
-        for (const FieldEntry& e : k_fields) {
+        for (const FieldEntry& e : attributes) {
             x += std::string("        <Attribute Name=\"") + e.name + "\" AttributeType=\"" + e.type + "\" Center=\"Node\">\n";
-            x += "          " + data_item(f, e.dataset, e.components, e.number) + "\n";
+            x += "          " + data_item(f, e.name, e.components, e.number) + "\n";
             x += "        </Attribute>\n";
         }
         x += "      </Grid>\n";

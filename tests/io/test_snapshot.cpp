@@ -1,9 +1,12 @@
 // Snapshots (issue #4): a collective snapshot holds every particle exactly once in global id
 // order with the values the ranks hold, and every live contact once; the id ordering works for
-// any spread of keys; the XDMF text lists the frames; series.h5 tables grow and resume.
+// any spread of keys; every in_snapshot field of the particle registry is a dataset with its unit
+// and an XDMF attribute; the XDMF text lists the frames; series.h5 tables grow and resume.
+#include "drivers/observer.hpp"
 #include "drivers/simulation.hpp"
 #include "io/hdf5_common.hpp"
 #include "io/hdf5_series.hpp"
+#include "io/particle_columns.hpp"
 #include "io/snapshot.hpp"
 #include "io/snapshot_order.hpp"
 #include "io/xdmf.hpp"
@@ -15,6 +18,10 @@
 
 #include <cstring>
 #include <filesystem>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 using namespace wetdem;
 using Catch::Matchers::Contains;
@@ -43,6 +50,37 @@ std::size_t count_of(const std::string& text, const std::string& what)
     return n;
 }
 
+/// The "units" attribute of dataset `name` (nothing when it has none or cannot be opened).
+std::optional<std::string> units_of(hid_t file, const std::string& name)
+{
+    if (!io::h5::exists(file, name)) return std::nullopt;
+    io::h5::Handle d(H5Dopen2(file, name.c_str(), H5P_DEFAULT), H5Dclose);
+    return io::h5::read_string_attribute(d.get(), "units");
+}
+
+/// The names of the datasets of group `name`.
+std::vector<std::string> datasets_of(hid_t file, const std::string& name)
+{
+    io::h5::Handle g(H5Gopen2(file, name.c_str(), H5P_DEFAULT), H5Gclose);
+    H5G_info_t info{};
+    if (H5Gget_info(g.get(), &info) < 0) return {};
+    std::vector<std::string> out;
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+        char text[256];
+        H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, text, sizeof text, H5P_DEFAULT);
+        out.emplace_back(text);
+    }
+    return out;
+}
+
+std::size_t count_snapshot_fields()
+{
+    std::size_t n = 0;
+    const ParticleStore no_particles;
+    no_particles.for_each_field(in_snapshot, [&n](const FieldInfo&, const auto&) { ++n; });
+    return n;
+}
+
 }  // namespace
 
 TEST_CASE("A collective snapshot holds every particle exactly once, in id order, and each live contact once", "[io][mpi]")
@@ -56,7 +94,9 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
 
     io::SnapshotSeries series(comm, dir.path());
     const io::SnapshotInfo info{sim.step(), sim.time(), sim.dt(), sim.wall_angle(), "# the case\n"};
-    series.write(7, sim.snapshot_particles(), sim.snapshot_contacts(), info);
+    const drivers::Observer observer(sim);
+    const io::SnapshotDerived derived = drivers::Observer::snapshot_derived(observer.particle_flow(sim));
+    series.write(7, sim.particles(), derived, sim.snapshot_contacts(), info);
     CHECK(io::h5::last_write_was_collective());  // MPI-IO collective, not funnelled through one rank
     const testing::RunState state = testing::gather_state(sim);
     const physics::LiquidTally liquid = sim.total_liquid();
@@ -122,6 +162,28 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
         const std::string xdmf = test::read_text_file(dir.file("snapshots.xmf"));
         CHECK_THAT(xdmf, Contains("snapshot_000007.h5:/particles/position"));
         CHECK_THAT(xdmf, Contains("NumberOfElements=\"560\""));
+
+        // every in_snapshot field of the registry: a dataset of one row per particle with the
+        // field's unit (none for ids), and in the XDMF text
+        const ParticleStore no_particles;
+        no_particles.for_each_field(in_snapshot, [&](const FieldInfo& field, const auto& column) {
+            using T = typename std::decay_t<decltype(column)>::value_type;
+            const std::string name = std::string("particles/") + field.name;
+            INFO("in_snapshot field " << field.name);
+            if constexpr (io::is_plain_field<T>) {
+                std::vector<hsize_t> shape{560};
+                for (const hsize_t d : io::row_shape(column)) shape.push_back(d);
+                CHECK(io::h5::dataset_shape(f, name) == shape);
+            }
+            const std::string unit = field.unit;
+            CHECK(units_of(f, name) == (unit.empty() ? std::nullopt : std::optional<std::string>(unit)));
+            CHECK_THAT(xdmf, Contains("snapshot_000007.h5:/" + name + "<"));
+        });
+        // and every per-particle dataset (but the Polyvertex connectivity) is in the XDMF text
+        for (const std::string& name : datasets_of(f, "particles")) {
+            INFO("dataset particles/" << name);
+            if (name != "vertex") CHECK_THAT(xdmf, Contains("snapshot_000007.h5:/particles/" + name + "<"));
+        }
     }
 }
 
@@ -180,8 +242,9 @@ TEST_CASE("The XDMF text is a temporal collection of Polyvertex grids, one per s
     CHECK(count_of(x, "TopologyType=\"Polyvertex\"") == 2);
     CHECK(count_of(x, "<Time Value=") == 2);
     CHECK_THAT(x, Contains("<Time Value=\"0.01\"/>"));
-    CHECK(count_of(x, "Center=\"Node\"") == 2 * 11);  // id, velocity, angular velocity, force, radius, film, liquid,
-                                                       // bridges, flow velocity, flow speed, granular temperature
+    // the in_snapshot fields but the position (the geometry) and the derived liquid, bridges,
+    // flow velocity, flow speed and granular temperature
+    CHECK(count_of(x, "Center=\"Node\"") == 2 * (count_snapshot_fields() - 1 + 5));
     CHECK_THAT(x, Contains("snapshot_000001.h5:/particles/granular_temperature"));
     CHECK_THAT(x, Contains("snapshot_000001.h5:/particles/velocity"));
 
