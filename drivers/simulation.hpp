@@ -145,9 +145,6 @@ public:
     /// the caller. Collective (the migration totals).
     [[nodiscard]] io::CheckpointState checkpoint_state() const;
 
-    /// Snapshot rows of the owned particles (liquid: liquid_per_particle(); the flow fields are
-    /// left to drivers/observer.hpp).
-    [[nodiscard]] std::vector<io::SnapshotParticle> snapshot_particles() const;
 private:
     void set_up_grid(double r_max);
     void initialise(const std::vector<io::ParticleRecord>& particles);
