@@ -3,6 +3,7 @@
 #include "core/solid_sphere.hpp"
 #include "io/case_keys.hpp"
 #include "io/case_reader.hpp"
+#include "io/size_distribution.hpp"
 
 #include <toml.hpp>
 
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -263,29 +265,42 @@ void check_linear_material(const MaterialSpec& m, const std::string& table, cons
         reader.fail(at, "contact.model = \"linear\" needs " + k + " > 0 or " + t + " > 0");
 }
 
+/// dt <= k_max_dt_fraction x the shortest contact time: that of the smallest beads the case
+/// inserts (io/size_distribution.hpp), the Rayleigh time t_R ∝ r for Hertz–Mindlin, the collision
+/// time for the linear law, whose stiffness is fixed (given, or from a collision time at the
+/// reference mass m(r_ref)): t_c(r_min) = t_c(r_ref) (r_min / r_ref)^(3/2), since t_c ∝ sqrt(m*).
 void check_time_step(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
 {
     const TomlValue* at = lookup(root, "time.dt");
     const std::string dt = "'time.dt' = " + format_number(s.time.dt) + " s";
     const std::string fraction = format_number(k_max_dt_fraction);
+    const RadiusDistribution radii = radius_distribution(s);
+    ParticleSpec smallest = s.particle, reference = s.particle;
+    smallest.radius = radii.min_radius();
+    reference.radius = radii.mean_radius();
+    const bool one_radius = smallest.radius == reference.radius;
+    const std::string beads = one_radius ? "particles of radius " + format_number(smallest.radius) + " m"
+                                         : "the smallest particles, of radius " + format_number(smallest.radius) + " m";
     if (s.contact_model == ContactModel::HertzMindlin) {
-        const double t_r = rayleigh_time(s.particle);
+        const double t_r = rayleigh_time(smallest);
         if (s.time.dt > k_max_dt_fraction * t_r)
             reader.fail(at, dt + " is larger than " + fraction + " x the Rayleigh time " + format_short(t_r) +
-                                " s (= " + format_short(k_max_dt_fraction * t_r) + " s) of particles of radius " +
-                                format_number(s.particle.radius) + " m");
+                                " s (= " + format_short(k_max_dt_fraction * t_r) + " s) of " + beads);
         return;
     }
-    const double t_c = linear_collision_time(s.particle);
+    const double scale = one_radius ? 1.0 : std::pow(smallest.radius / reference.radius, 1.5);
+    const double t_c = linear_collision_time(reference) * scale;
     if (s.time.dt > k_max_dt_fraction * t_c)
         reader.fail(at, dt + " is larger than " + fraction + " x the collision time " + format_short(t_c) +
-                            " s (= " + format_short(k_max_dt_fraction * t_c) + " s) of the linear law");
+                            " s (= " + format_short(k_max_dt_fraction * t_c) + " s) of the linear law" +
+                            (one_radius ? "" : " for " + beads));
     // particle-wall contacts: the wall has infinite mass, so m* = m
-    const double t_w = s.wall.collision_time > 0.0 ? s.wall.collision_time
-                                                   : k_pi * std::sqrt(particle_mass(s.particle) / s.wall.stiffness);
+    const double t_w = scale * (s.wall.collision_time > 0.0 ? s.wall.collision_time
+                                                            : k_pi * std::sqrt(particle_mass(reference) / s.wall.stiffness));
     if (s.time.dt > k_max_dt_fraction * t_w)
         reader.fail(at, dt + " is larger than " + fraction + " x the particle-wall collision time " +
-                            format_short(t_w) + " s (= " + format_short(k_max_dt_fraction * t_w) + " s) from [wall]");
+                            format_short(t_w) + " s (= " + format_short(k_max_dt_fraction * t_w) + " s) from [wall]" +
+                            (one_radius ? "" : " for " + beads));
 }
 
 void check_box(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
@@ -322,9 +337,76 @@ void check_init(const SimulationSpec& s, const TomlValue& root, const CaseReader
     if (!probe || fs::is_directory(path, ec)) reader.fail(at, "'init.csv_file': cannot open '" + path + "'");
 }
 
+/// An [init] radius key and the laws that take it; given with another law it is refused.
+struct RadiusKey {
+    std::string key;
+    std::vector<RadiusLaw> laws;
+    bool required;  ///< with one of its laws
+};
+
+const std::vector<RadiusKey>& radius_keys()
+{
+    using L = RadiusLaw;
+    static const std::vector<RadiusKey> keys{
+        {"init.radius_min", {L::Uniform, L::Normal, L::LogNormal}, true},
+        {"init.radius_max", {L::Uniform, L::Normal, L::LogNormal}, true},
+        {"init.radius_std", {L::Normal}, true},
+        {"init.radius_log_std", {L::LogNormal}, true},
+        {"init.radii", {L::Discrete}, true},
+        {"init.radius_fractions", {L::Discrete}, true},
+        {"init.fraction_basis", {L::Discrete}, false},
+    };
+    return keys;
+}
+
+void check_radius_distribution(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
+{
+    const InitSpec& init = s.init;
+    const TomlValue* law_at = lookup(root, "init.radius_distribution");
+    const std::string name = find_entry("init.radius_distribution")->value_text(s);
+    const std::string law = "init.radius_distribution = " + name;
+    if (init.source == ParticleSource::Csv && init.radius_distribution != RadiusLaw::Single)
+        reader.fail(law_at, "'init.radius_distribution' must be \"single\" with init.source = \"csv\": the CSV file gives "
+                            "the radii (got " + name + ")");
+    for (const RadiusKey& k : radius_keys()) {
+        const bool used = std::find(k.laws.begin(), k.laws.end(), init.radius_distribution) != k.laws.end();
+        const TomlValue* at = lookup(root, k.key);
+        if (at != nullptr && !used) reader.fail(at, "'" + k.key + "' is given, but " + law + " does not use it");
+        if (at == nullptr && used && k.required) reader.fail(law_at, law + " needs '" + k.key + "'");
+    }
+    switch (init.radius_distribution) {
+    case RadiusLaw::Single: return;
+    case RadiusLaw::Discrete: {
+        const TomlValue* at = lookup(root, "init.radius_fractions");
+        if (init.radius_fractions.size() != init.radii.size())
+            reader.fail(at, "'init.radius_fractions' must give one fraction per radius of 'init.radii' (got " +
+                                std::to_string(init.radius_fractions.size()) + " fractions for " +
+                                std::to_string(init.radii.size()) + " radii)");
+        double sum = 0.0;
+        for (const double f : init.radius_fractions) sum += f;
+        if (!(sum > 0.0) || !std::isfinite(sum))
+            reader.fail(at, "'init.radius_fractions' must add up to a finite number > 0 (got " + format_number(sum) + ")");
+        return;
+    }
+    default: break;
+    }
+    const TomlValue* at = lookup(root, "init.radius_max");
+    if (!(init.radius_min < init.radius_max))
+        reader.fail(at, "'init.radius_max' must be greater than 'init.radius_min' (got " + format_number(init.radius_max) +
+                            " <= " + format_number(init.radius_min) + ")");
+    try {
+        (void)radius_distribution(s);
+    } catch (const std::invalid_argument& e) {
+        reader.fail(at, "'init.radius_min' = " + format_number(init.radius_min) + " m and 'init.radius_max' = " +
+                            format_number(init.radius_max) + " m with 'particle.radius' = " +
+                            format_number(s.particle.radius) + " m: " + e.what());
+    }
+}
+
 void check_cross_keys(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
 {
     check_box(s, root, reader);
+    check_radius_distribution(s, root, reader);
     check_init(s, root, reader);
     if (s.contact_model == ContactModel::LinearSpringDashpot) {
         check_linear_material(s.particle.material, "particle", root, reader);

@@ -43,6 +43,21 @@ KeyEntry number_key(const std::string& key, Bound bound, Ref ref, KeyDoc doc, St
             [ref](const SimulationSpec& s) { return format_number(ref(s)); }};
 }
 
+std::string number_list_text(const std::vector<double>& list)
+{
+    std::string out;
+    for (const double x : list) out += (out.empty() ? "" : ", ") + format_number(x);
+    return "[" + out + "]";
+}
+
+template <class Ref>
+KeyEntry number_list_key(const std::string& key, Bound bound, Ref ref, KeyDoc doc)
+{
+    return {key, Kind::NumberList, Stage::Main, "each " + bound.describe(), std::move(doc),
+            [key, bound, ref](SimulationSpec& s, const TomlValue& v, const CaseReader& r) { ref(s) = r.number_list(v, key, bound); },
+            [ref](const SimulationSpec& s) { return number_list_text(ref(s)); }};
+}
+
 template <class Ref>
 KeyEntry integer_key(const std::string& key, std::int64_t lo, Ref ref, KeyDoc doc)
 {
@@ -106,6 +121,11 @@ const std::vector<std::pair<std::string, ContactModel>> k_contact_names{
     {"hertz_mindlin", ContactModel::HertzMindlin}, {"linear", ContactModel::LinearSpringDashpot}};
 const std::vector<std::pair<std::string, ParticleSource>> k_source_names{{"lattice", ParticleSource::Lattice},
                                                                          {"csv", ParticleSource::Csv}};
+const std::vector<std::pair<std::string, RadiusLaw>> k_radius_law_names{
+    {"single", RadiusLaw::Single},       {"uniform", RadiusLaw::Uniform},   {"normal", RadiusLaw::Normal},
+    {"lognormal", RadiusLaw::LogNormal}, {"discrete", RadiusLaw::Discrete}};
+const std::vector<std::pair<std::string, FractionBasis>> k_fraction_basis_names{{"number", FractionBasis::Number},
+                                                                                {"volume", FractionBasis::Volume}};
 const std::vector<std::pair<std::string, RollingModel>> k_rolling_model_names{
     {"epsd2", RollingModel::Epsd2}, {"constant_torque", RollingModel::ConstantTorque}};
 
@@ -152,7 +172,9 @@ std::vector<KeyEntry> build_key_table()
         vec3_key("gravity", member(&S::gravity), {"m/s²", "gravitational acceleration [gx, gy, gz]"}),
 
         number_key("particle.radius", k_positive, member(&S::particle, &ParticleSpec::radius),
-                   {"m", "particle radius (lattice source; the reference radius of the time-step check)"}),
+                   {"m", "every bead's radius with `init.radius_distribution = \"single\"`; the mean (`\"normal\"`) or "
+                         "median (`\"lognormal\"`) before truncation; not used by `\"uniform\"` and `\"discrete\"`; with "
+                         "a CSV source the reference radius (see \"Size distributions\")"}),
         number_key("particle.density", k_positive, member(&S::particle, &ParticleSpec::density),
                    {"kg/m³", "particle density ρ"}),
 
@@ -166,17 +188,37 @@ std::vector<KeyEntry> build_key_table()
         integer_key("init.count", 0, member(&S::init, &InitSpec::count),
                     {"", "particles to insert; 0 = from the fill fraction"}),
         number_key("init.fill_fraction", k_open_unit, member(&S::init, &InitSpec::fill_fraction),
-                   {"-", "drum: N = fill × V_drum × packing / V_particle"}),
+                   {"-", "N = fill × V_container × packing / E[V], E[V] the mean bead volume of the radius distribution"}),
         number_key("init.packing_fraction", k_half_open_unit, member(&S::init, &InitSpec::packing_fraction),
                    {"-", "assumed settled packing fraction (see `fill_fraction`)"}),
         number_key("init.lattice_gap", k_non_negative, member(&S::init, &InitSpec::lattice_gap),
-                   {"m", "gap between lattice spheres"}),
+                   {"m", "gap between lattice spheres of the largest radius r_max: the spacing is 2 r_max + gap"}),
         number_key("init.jitter", k_non_negative, member(&S::init, &InitSpec::jitter),
                    {"m", "maximum random offset per coordinate"}),
         number_key("init.speed", k_non_negative, member(&S::init, &InitSpec::speed),
                    {"m/s", "maximum random initial speed per component"}),
         integer_key("init.seed", 0, member(&S::init, &InitSpec::seed),
                     {"", "random numbers are keyed by (seed, particle id)"}),
+        choice_key("init.radius_distribution", k_radius_law_names, member(&S::init, &InitSpec::radius_distribution),
+                   {"", "the lattice beads' radii: all `particle.radius`, uniform on [`radius_min`, `radius_max`], "
+                        "normal or log-normal truncated to [`radius_min`, `radius_max`], or `radii` with "
+                        "`radius_fractions` (see \"Size distributions\")"}),
+        number_key("init.radius_min", k_positive, member(&S::init, &InitSpec::radius_min),
+                   {"m", "`\"uniform\"`, `\"normal\"`, `\"lognormal\"` (required): smallest radius; less than `radius_max`",
+                    "none"}),
+        number_key("init.radius_max", k_positive, member(&S::init, &InitSpec::radius_max),
+                   {"m", "`\"uniform\"`, `\"normal\"`, `\"lognormal\"` (required): largest radius", "none"}),
+        number_key("init.radius_std", k_positive, member(&S::init, &InitSpec::radius_std),
+                   {"m", "`\"normal\"` (required): standard deviation σ of r before truncation", "none"}),
+        number_key("init.radius_log_std", k_positive, member(&S::init, &InitSpec::radius_log_std),
+                   {"-", "`\"lognormal\"` (required): standard deviation of ln r before truncation", "none"}),
+        number_list_key("init.radii", k_positive, member(&S::init, &InitSpec::radii),
+                        {"m", "`\"discrete\"` (required): the radii r_i", "none"}),
+        number_list_key("init.radius_fractions", k_non_negative, member(&S::init, &InitSpec::radius_fractions),
+                        {"-", "`\"discrete\"` (required): one fraction f_i per radius, normalised (sum > 0)", "none"}),
+        choice_key("init.fraction_basis", k_fraction_basis_names, member(&S::init, &InitSpec::fraction_basis),
+                   {"", "`\"discrete\"`: `radius_fractions` by number, or by volume (number fraction ∝ f_i / r_i³)",
+                    "`\"number\"`; only with `\"discrete\"`"}),
 
         number_key("drum.radius", k_positive, member(&S::drum, &DrumSpec::radius),
                    {"m", "drum radius R; the axis is y, through the origin"}),
@@ -216,7 +258,7 @@ std::vector<KeyEntry> build_key_table()
 
         number_key("time.dt", k_positive, member(&S::time, &TimeSpec::dt),
                    {"s", "time step; at most " + format_number(k_max_dt_fraction) +
-                            " × the Rayleigh time (Hertz–Mindlin) or the collision time (linear law)"}),
+                            " × the Rayleigh time (Hertz–Mindlin) or the collision time (linear law) of the smallest bead"}),
         number_key("time.end_time", k_non_negative, member(&S::time, &TimeSpec::end_time),
                    {"s", "simulated end time; `--end-time` replaces it"}),
         number_key("time.output_interval", k_positive, member(&S::time, &TimeSpec::output_interval),
@@ -239,7 +281,8 @@ std::vector<KeyEntry> build_key_table()
                     {"", "steps between checkpoints; 0 = only at the end and on a signal"}),
 
         number_key("observables.bin_size", k_non_negative, member(&S::observables, &ObservablesSpec::bin_size),
-                   {"m", "edge of the cross-section bins (angle of repose, maps); 0 = one particle diameter"}),
+                   {"m", "edge of the cross-section bins (angle of repose, maps); 0 = one particle diameter (of the "
+                         "reference radius)"}),
         number_key("observables.temperature_radius", k_positive,
                    member(&S::observables, &ObservablesSpec::temperature_radius),
                    {"radii", "φ_av of the granular temperature is the mean over particles within this distance"}),

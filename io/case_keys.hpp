@@ -17,7 +17,7 @@
 
 namespace wetdem::io::case_detail {
 
-enum class Kind { Number, Integer, Boolean, String, Vector3, Bool3 };
+enum class Kind { Number, Integer, Boolean, String, Vector3, Bool3, NumberList };
 /// [wall] entries are applied after the wall has been given the particle's material values.
 enum class Stage { Main, Wall };
 

@@ -22,6 +22,7 @@ std::string type_name(Kind kind)
     case Kind::String: return "string";
     case Kind::Vector3: return "[x, y, z]";
     case Kind::Bool3: return "[bool, bool, bool]";
+    case Kind::NumberList: return "[number, ...]";
     }
     return "?";
 }

@@ -138,6 +138,20 @@ public:
         return out;
     }
 
+    /// A non-empty array of numbers, each inside `bound` (an element's error names it: "'init.radii[1]'").
+    [[nodiscard]] std::vector<double> number_list(const TomlValue& v, const std::string& key, const Bound& bound) const
+    {
+        const std::string want = "'" + key + "' must be a non-empty array of numbers, e.g. [1e-3, 1.5e-3]";
+        if (!v.is_array() || v.as_array().empty()) fail(&v, want + " (got " + type_phrase(v) + ")");
+        std::vector<double> out;
+        for (std::size_t i = 0; i < v.as_array().size(); ++i) {
+            const TomlValue& e = v.as_array()[i];
+            if (!e.is_integer() && !e.is_floating()) fail(&v, want + " (element " + std::to_string(i) + " is " + type_phrase(e) + ")");
+            out.push_back(number(e, key + "[" + std::to_string(i) + "]", bound));
+        }
+        return out;
+    }
+
     [[nodiscard]] std::array<bool, 3> bool3(const TomlValue& v, const std::string& key) const
     {
         const std::string want = "'" + key + "' must be an array of 3 booleans, e.g. [true, false, false]";

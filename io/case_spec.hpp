@@ -11,12 +11,17 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace wetdem::io {
 
 enum class Scenario { Drum, Box };
 enum class ContactModel { HertzMindlin, LinearSpringDashpot };
 enum class ParticleSource { Lattice, Csv };
+/// The law of the bead radii of a lattice insertion (core/radius_distribution.hpp).
+enum class RadiusLaw { Single, Uniform, Normal, LogNormal, Discrete };
+/// What init.radius_fractions are: number fractions, or volume fractions (p_i ∝ f_i / r_i^3).
+enum class FractionBasis { Number, Volume };
 /// Rolling-resistance law: the elastic-plastic rolling spring, or LIGGGHTS' constant torque (cdt).
 enum class RollingModel { Epsd2, ConstantTorque };
 
@@ -35,7 +40,9 @@ struct MaterialSpec {
 };
 
 struct ParticleSpec {
-    double radius = 1.25e-3;        ///< r, m (lattice source)               (`particle.radius`)
+    /// r, m (`particle.radius`): every bead's with init.radius_distribution "single", the mean
+    /// ("normal") or median ("lognormal") before truncation, unused by "uniform" and "discrete".
+    double radius = 1.25e-3;
     double density = 2500.0;        ///< rho, kg/m^3                          (`particle.density`)
     MaterialSpec material;          ///< the MaterialSpec keys under [particle]
 };
@@ -51,6 +58,16 @@ struct InitSpec {
     double jitter = 0.06e-3;        ///< max random offset per coordinate, m (`init.jitter`)
     double speed = 0.0;             ///< max random initial speed per component, m/s (`init.speed`)
     std::uint64_t seed = 12345;     ///< random numbers are keyed by (seed, particle id) (`init.seed`)
+    // The bead radii of the lattice (io/size_distribution.hpp). A key of another law than the
+    // chosen one is refused when given; 0 and empty lists stand for "not given".
+    RadiusLaw radius_distribution = RadiusLaw::Single;  ///< (`init.radius_distribution`)
+    double radius_min = 0.0;        ///< a, m: uniform's lower end, the truncation of normal, lognormal (`init.radius_min`)
+    double radius_max = 0.0;        ///< b, m: the upper end, as radius_min (`init.radius_max`)
+    double radius_std = 0.0;        ///< normal: sigma of r before truncation, m (`init.radius_std`)
+    double radius_log_std = 0.0;    ///< lognormal: standard deviation of ln r before truncation (`init.radius_log_std`)
+    std::vector<double> radii;      ///< discrete: r_i, m (`init.radii`)
+    std::vector<double> radius_fractions;  ///< discrete: f_i >= 0, normalised (`init.radius_fractions`)
+    FractionBasis fraction_basis = FractionBasis::Number;  ///< discrete: f_i by number or volume (`init.fraction_basis`)
 };
 
 struct DrumSpec {             // [drum]: axis along y through the origin, end plates at y = +-width/2

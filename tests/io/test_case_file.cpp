@@ -1,6 +1,6 @@
 #include "io/case_file.hpp"
 
-#include "tests/io/temp_dir.hpp"
+#include "tests/io/case_text.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,36 +13,12 @@
 using namespace wetdem;
 using namespace wetdem::io;
 using Catch::Matchers::Contains;
+using test::case_error_of;
+using test::k_minimal_case;
+using test::load_case_text;
+using test::number_text;
 
 namespace {
-
-/// The smallest case file that is not empty: every other key takes its default.
-const std::string k_minimal = "scenario = \"drum\"\n";
-
-/// The CaseError text of loading `text` (with overrides), or "(accepted)".
-std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {})
-{
-    const test::TempDir dir;
-    const std::string path = dir.write("case.toml", text);
-    try {
-        load_case(path, overrides);
-    } catch (const CaseError& e) {
-        return e.what();
-    }
-    return "(accepted)";
-}
-
-SimulationSpec load_text(const test::TempDir& dir, const std::string& text, const std::vector<std::string>& overrides = {})
-{
-    return load_case(dir.write("case.toml", text), overrides);
-}
-
-std::string num(double x)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", x);
-    return buf;
-}
 
 /// Rayleigh time written out here once more, so that a wrong formula in the loader shows.
 double rayleigh_time_of(double r, double rho, double e, double nu)
@@ -129,7 +105,7 @@ progress_interval = 5
 TEST_CASE("A full case file fills every member of the spec", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec s = load_text(dir, k_full_case);
+    const SimulationSpec s = load_case_text(dir, k_full_case);
     CHECK(s.scenario == Scenario::Box);
     CHECK(s.contact_model == ContactModel::LinearSpringDashpot);
     CHECK(s.gravity == Vec3(0.0, -9.81, 0.0));
@@ -190,16 +166,16 @@ TEST_CASE("A full case file fills every member of the spec", "[io]")
 
 TEST_CASE("An empty case file is refused: it holds no keys", "[io]")
 {
-    CHECK_THAT(error_of(""), Contains("case.toml: the case file holds no keys"));
-    CHECK_THAT(error_of("# comments only\n\n   # and blank lines\n"), Contains("holds no keys"));
+    CHECK_THAT(case_error_of(""), Contains("case.toml: the case file holds no keys"));
+    CHECK_THAT(case_error_of("# comments only\n\n   # and blank lines\n"), Contains("holds no keys"));
     // --set lines do not make an empty file a case (a failed copy under a sweep's overrides)
-    CHECK_THAT(error_of("", {"drum.rpm=45"}), Contains("holds no keys"));
+    CHECK_THAT(case_error_of("", {"drum.rpm=45"}), Contains("holds no keys"));
 }
 
 TEST_CASE("A case file with only the scenario gives the documented defaults", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec s = load_text(dir, k_minimal);
+    const SimulationSpec s = load_case_text(dir, k_minimal_case);
     const SimulationSpec d;
     CHECK(s.scenario == Scenario::Drum);
     CHECK(s.contact_model == ContactModel::HertzMindlin);
@@ -222,7 +198,7 @@ TEST_CASE("A case file with only the scenario gives the documented defaults", "[
 TEST_CASE("Integers are accepted where a number is expected", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec s = load_text(dir, "[drum]\nrpm = 45\nradius = 1\n");
+    const SimulationSpec s = load_case_text(dir, "[drum]\nrpm = 45\nradius = 1\n");
     CHECK(s.drum.rpm == 45.0);
     CHECK(s.drum.radius == 1.0);
 }
@@ -230,13 +206,13 @@ TEST_CASE("Integers are accepted where a number is expected", "[io]")
 TEST_CASE("The wall inherits material keys it does not give, and keeps its own", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec s = load_text(dir, "[particle]\nfriction = 0.6\nrestitution = 0.7\n[wall]\nrestitution = 0.5\n");
+    const SimulationSpec s = load_case_text(dir, "[particle]\nfriction = 0.6\nrestitution = 0.7\n[wall]\nrestitution = 0.5\n");
     CHECK(s.wall.friction == 0.6);
     CHECK(s.wall.restitution == 0.5);
     CHECK(s.particle.material.restitution == 0.7);
 
     // a wall that sets its own stiffness does not also inherit the particle's collision time
-    const SimulationSpec lin = load_text(
+    const SimulationSpec lin = load_case_text(
         dir, "[contact]\nmodel = \"linear\"\n[particle]\ncollision_time = 1e-4\n[wall]\nstiffness = 1e4\n");
     CHECK(lin.wall.stiffness == 1e4);
     CHECK(lin.wall.collision_time == 0.0);
@@ -246,19 +222,19 @@ TEST_CASE("The wall inherits material keys it does not give, and keeps its own",
 TEST_CASE("rolling_model defaults to epsd2, parses both laws, and the wall takes the particle's", "[io][rolling]")
 {
     const test::TempDir dir;
-    const SimulationSpec none = load_text(dir, k_minimal);
+    const SimulationSpec none = load_case_text(dir, k_minimal_case);
     CHECK(none.particle.material.rolling_model == RollingModel::Epsd2);
     CHECK(none.wall.rolling_model == RollingModel::Epsd2);
 
-    const SimulationSpec torque = load_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n");
+    const SimulationSpec torque = load_case_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n");
     CHECK(torque.particle.material.rolling_model == RollingModel::ConstantTorque);
     CHECK(torque.wall.rolling_model == RollingModel::ConstantTorque);  // inherited
 
-    const SimulationSpec own = load_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n[wall]\nrolling_model = \"epsd2\"\n");
+    const SimulationSpec own = load_case_text(dir, "[particle]\nrolling_model = \"constant_torque\"\n[wall]\nrolling_model = \"epsd2\"\n");
     CHECK(own.particle.material.rolling_model == RollingModel::ConstantTorque);
     CHECK(own.wall.rolling_model == RollingModel::Epsd2);
 
-    const SimulationSpec wall_only = load_text(dir, k_minimal, {"wall.rolling_model=constant_torque"});  // bare word
+    const SimulationSpec wall_only = load_case_text(dir, k_minimal_case, {"wall.rolling_model=constant_torque"});  // bare word
     CHECK(wall_only.particle.material.rolling_model == RollingModel::Epsd2);
     CHECK(wall_only.wall.rolling_model == RollingModel::ConstantTorque);
 
@@ -276,11 +252,11 @@ TEST_CASE("A bad rolling_model is refused in one line that names the key", "[io]
     };
     for (const auto& [text, expected] : refusals) {
         INFO("case text:\n" << text);
-        const std::string message = error_of(text);
+        const std::string message = case_error_of(text);
         CHECK_THAT(message, Contains(expected));
         CHECK(message.find('\n') == std::string::npos);
     }
-    CHECK_THAT(error_of(k_minimal, {"particle.rolling_model=spring"}),
+    CHECK_THAT(case_error_of(k_minimal_case, {"particle.rolling_model=spring"}),
                Contains("--set particle.rolling_model=spring: 'particle.rolling_model' must be one of"));
 }
 
@@ -339,7 +315,7 @@ TEST_CASE("Every refusal is one line that names the key", "[io]")
     };
     for (const Refusal& r : refusals) {
         INFO("case text:\n" << r.text);
-        const std::string message = error_of(r.text);
+        const std::string message = case_error_of(r.text);
         CHECK_THAT(message, Contains(r.expected));
         CHECK(message.find('\n') == std::string::npos);
     }
@@ -347,13 +323,13 @@ TEST_CASE("Every refusal is one line that names the key", "[io]")
 
 TEST_CASE("An unknown key is reported with the file and its line", "[io]")
 {
-    const std::string message = error_of("[drum]\nrpm = 30\nrmp = 3\n");
+    const std::string message = case_error_of("[drum]\nrpm = 30\nrmp = 3\n");
     CHECK_THAT(message, Contains("case.toml:3: unknown key 'drum.rmp'"));
 }
 
 TEST_CASE("A TOML syntax error gives its line number", "[io]")
 {
-    const std::string message = error_of("scenario = \"drum\"\n[drum]\nrpm = 4x5\n");
+    const std::string message = case_error_of("scenario = \"drum\"\n[drum]\nrpm = 4x5\n");
     CHECK_THAT(message, Contains("case.toml:3: TOML syntax error"));
     CHECK(message.find('\n') == std::string::npos);
 }
@@ -395,34 +371,34 @@ TEST_CASE("--set overrides values of the file and is validated like them", "[io]
 
 TEST_CASE("--set refuses unknown keys, bad values and malformed text, naming the override", "[io]")
 {
-    CHECK_THAT(error_of(k_minimal, {"drum.rmp=3"}), Contains("--set drum.rmp=3: unknown key 'drum.rmp'"));
-    CHECK_THAT(error_of(k_minimal, {"nosuch.key=3"}), Contains("unknown key 'nosuch'") && Contains("--set nosuch.key=3"));
-    CHECK_THAT(error_of(k_minimal, {"drum.rpm=abc"}), Contains("--set drum.rpm=abc: 'drum.rpm' must be a number"));
-    CHECK_THAT(error_of(k_minimal, {"particle.radius=-2"}), Contains("'particle.radius' must be > 0"));
-    CHECK_THAT(error_of(k_minimal, {"contact.model=hertz"}), Contains("'contact.model' must be one of"));
-    CHECK_THAT(error_of(k_minimal, {"drum.rpm"}), Contains("--set drum.rpm: expected key=value"));
-    CHECK_THAT(error_of(k_minimal, {"=3"}), Contains("expected key=value"));
-    CHECK_THAT(error_of(k_minimal, {"drum.rpm.x=3"}), Contains("'drum.rpm' is not a table"));
-    CHECK_THAT(error_of(k_minimal, {"drum.rpm=1\n[x]"}), Contains("'drum.rpm' must be a number"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"drum.rmp=3"}), Contains("--set drum.rmp=3: unknown key 'drum.rmp'"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"nosuch.key=3"}), Contains("unknown key 'nosuch'") && Contains("--set nosuch.key=3"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"drum.rpm=abc"}), Contains("--set drum.rpm=abc: 'drum.rpm' must be a number"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"particle.radius=-2"}), Contains("'particle.radius' must be > 0"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"contact.model=hertz"}), Contains("'contact.model' must be one of"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"drum.rpm"}), Contains("--set drum.rpm: expected key=value"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"=3"}), Contains("expected key=value"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"drum.rpm.x=3"}), Contains("'drum.rpm' is not a table"));
+    CHECK_THAT(case_error_of(k_minimal_case, {"drum.rpm=1\n[x]"}), Contains("'drum.rpm' must be a number"));
 }
 
 TEST_CASE("The Hertz-Mindlin time step is limited by the Rayleigh time", "[io]")
 {
     const test::TempDir dir;
-    const SimulationSpec defaults = load_text(dir, k_minimal);
+    const SimulationSpec defaults = load_case_text(dir, k_minimal_case);
     const double t_r = rayleigh_time_of(1.25e-3, 2500.0, 63e6, 0.21);
     CHECK(rayleigh_time(defaults.particle) == Approx(t_r).epsilon(1e-14));
 
-    const std::string too_big = "time.dt=" + num(0.5 * t_r);
-    const std::string message = error_of(k_minimal, {too_big});
+    const std::string too_big = "time.dt=" + number_text(0.5 * t_r);
+    const std::string message = case_error_of(k_minimal_case, {too_big});
     CHECK_THAT(message, Contains("'time.dt'") && Contains("Rayleigh time") && Contains("0.2 x"));
     CHECK_THAT(message, Contains("4.22"));  // T_R = 4.22e-05 s is quoted
 
-    const SimulationSpec ok = load_text(dir, k_minimal, {"time.dt=" + num(0.06 * t_r)});
+    const SimulationSpec ok = load_case_text(dir, k_minimal_case, {"time.dt=" + number_text(0.06 * t_r)});
     CHECK(ok.time.dt == Approx(0.06 * t_r).epsilon(1e-5));
 
     // a larger particle has a longer Rayleigh time, so the same step becomes acceptable
-    CHECK_NOTHROW(load_text(dir, k_minimal, {too_big, "particle.radius=5e-3"}));
+    CHECK_NOTHROW(load_case_text(dir, k_minimal_case, {too_big, "particle.radius=5e-3"}));
 }
 
 TEST_CASE("The linear law's time step is limited by the collision time", "[io]")
@@ -433,30 +409,31 @@ TEST_CASE("The linear law's time step is limited by the collision time", "[io]")
     const double t_c = k_pi * std::sqrt(0.5 * m / k_n);
     const std::vector<std::string> linear = {"contact.model=linear", "particle.stiffness=1e4"};
 
-    const SimulationSpec s = load_text(dir, k_minimal, linear);
+    const SimulationSpec s = load_case_text(dir, k_minimal_case, linear);
     CHECK(linear_collision_time(s.particle) == Approx(t_c).epsilon(1e-14));
 
     auto with_dt = [&](double dt) {
         auto o = linear;
-        o.push_back("time.dt=" + num(dt));
+        o.push_back("time.dt=" + number_text(dt));
         return o;
     };
-    CHECK_THAT(error_of(k_minimal, with_dt(0.5 * t_c)), Contains("'time.dt'") && Contains("collision time"));
-    CHECK_NOTHROW(load_text(dir, k_minimal, with_dt(0.06 * t_c)));
+    CHECK_THAT(case_error_of(k_minimal_case, with_dt(0.5 * t_c)), Contains("'time.dt'") && Contains("collision time"));
+    CHECK_NOTHROW(load_case_text(dir, k_minimal_case, with_dt(0.06 * t_c)));
 
     // a given collision time is used as it is
-    CHECK_THAT(error_of(k_minimal, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=4e-6"}),
+    CHECK_THAT(case_error_of(k_minimal_case, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=4e-6"}),
                Contains("collision time 1e-05 s"));
-    CHECK_NOTHROW(load_text(dir, k_minimal, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=1e-6"}));
+    CHECK_NOTHROW(load_case_text(dir, k_minimal_case, {"contact.model=linear", "particle.collision_time=1e-5", "time.dt=1e-6"}));
 }
 
 TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 71);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
-                               // + particle.rolling_model, wall.rolling_model (#12)
-    for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max"})
+    CHECK(keys.size() == 79);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
+                               // + particle.rolling_model, wall.rolling_model (#12) + 8 init radius keys (#16)
+    for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max",
+                          "init.radius_distribution", "init.radii"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }
 
@@ -464,7 +441,7 @@ TEST_CASE("A csv source resolves its file next to the case file", "[io]")
 {
     const test::TempDir dir;
     dir.write("p.csv", "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n");
-    const SimulationSpec s = load_text(dir, "[init]\nsource = \"csv\"\ncsv_file = \"p.csv\"\n");
+    const SimulationSpec s = load_case_text(dir, "[init]\nsource = \"csv\"\ncsv_file = \"p.csv\"\n");
     CHECK(s.init.source == ParticleSource::Csv);
     CHECK(resolve_case_path(s, s.init.csv_file) == (std::filesystem::path(dir.path()) / "p.csv").lexically_normal().string());
     CHECK(resolve_case_path(s, "/abs/q.csv") == "/abs/q.csv");
