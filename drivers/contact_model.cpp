@@ -2,6 +2,7 @@
 
 #include "core/solid_sphere.hpp"
 #include "io/errors.hpp"
+#include "io/size_distribution.hpp"
 
 #include <stdexcept>
 
@@ -32,9 +33,10 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
                 physics::make_params(particle, particle),
                 physics::make_params(particle, wall, physics::PairKind::particle_wall)};
         }
-        // The linear law's collision time refers to two particles of the case radius (m* = m/2)
-        // and, for walls, to one particle against an immovable wall (m* = m).
-        const double r = spec.particle.radius;
+        // The linear law's collision time refers to two particles of the case's reference radius
+        // (the number-mean radius, io/size_distribution.hpp; m* = m/2) and, for walls, to one
+        // such particle against an immovable wall (m* = m).
+        const double r = io::reference_radius(spec);
         const double m = solid_sphere_mass(spec.particle.density, r);
         return ContactModelOf<physics::LinearSpringDashpot>{
             physics::make_params(particle, particle, 0.5 * m),

@@ -4,6 +4,7 @@
 #include "drivers/step_count.hpp"
 
 #include "io/maps_file.hpp"
+#include "io/size_distribution.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/nearby_copies.hpp"
 #include "physics/granular_temperature.hpp"
@@ -30,7 +31,7 @@ Observer::Observer(const Simulation& sim)
     const double interval = o.map_interval > 0.0 ? o.map_interval : spec.time.output_interval;
     map_every_ = std::max<std::int64_t>(1, steps_of(interval, spec.time.dt));
     if (spec.scenario != io::Scenario::Drum) return;
-    const double bin = physics::angle_bin_size(o.bin_size, spec.particle.radius);
+    const double bin = physics::angle_bin_size(o.bin_size, io::reference_radius(spec));  // 0: one mean diameter
     section_ = physics::CrossSection::for_drum(spec.drum.radius, spec.drum.width, bin);
     maps_.emplace(*section_);
 }

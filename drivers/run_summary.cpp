@@ -3,6 +3,7 @@
 #include "core/build_info.hpp"
 #include "drivers/measures.hpp"
 #include "io/case_file.hpp"
+#include "io/size_distribution.hpp"
 #include "parallel/comm.hpp"
 #include "physics/dimensionless.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -23,7 +24,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const double g = spec.gravity.norm();
     const double omega = 2.0 * k_pi * spec.drum.rpm / 60.0;
     const double sigma_cos_theta = spec.liquid.surface_tension * std::cos(spec.liquid.contact_angle_deg * k_pi / 180.0);
-    const double r = spec.particle.radius;
+    const double r = io::reference_radius(spec);  // the number-mean radius (io/size_distribution.hpp)
     const bool wet = sim.wet();
     const bool drum = spec.scenario == io::Scenario::Drum;
     std::string commits;
@@ -78,7 +79,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"contact_angle_deg", spec.liquid.contact_angle_deg},
         {"beta", spec.liquid.beta},
         {"distribution_coefficient", spec.liquid.distribution_coefficient},
-        // V_max of a pair of beads of the case radius
+        // V_max of a pair of beads of the reference radius
         {"bridge_max_volume", wet ? physics::bridge_max_volume(*sim.liquid_params(), physics::bridge_radius(r, r)) : 0.0},
         // liquid
         {"liquid", wet},

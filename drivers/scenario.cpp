@@ -3,6 +3,7 @@
 #include "core/keyed_random.hpp"
 #include "io/case_file.hpp"
 #include "io/errors.hpp"
+#include "io/size_distribution.hpp"
 
 #include <algorithm>
 #include <array>
@@ -18,20 +19,22 @@ namespace {
 /// How far a sphere may start inside a wall, as a fraction of its radius.
 constexpr double k_max_initial_wall_overlap = 0.1;
 
-std::int64_t particle_count(const io::SimulationSpec& spec)
+/// N = fill x V_container x packing / E[V], E[V] the mean bead volume of the radius distribution
+/// (from its moments, not from the drawn beads), or init.count when it is > 0.
+std::int64_t particle_count(const io::SimulationSpec& spec, const RadiusDistribution& radii)
 {
     if (spec.init.count > 0) return spec.init.count;
-    const double r = spec.particle.radius;
     const double solid = spec.scenario == io::Scenario::Drum
                              ? spec.init.fill_fraction * k_pi * spec.drum.radius * spec.drum.radius * spec.drum.width
                              : spec.init.fill_fraction * (spec.box.hi - spec.box.lo).prod();
-    return std::llround(solid * spec.init.packing_fraction / sphere_volume(r));
+    return std::llround(solid * spec.init.packing_fraction / radii.mean_volume());
 }
 
-/// Lattice sites inside the container, sorted bottom-up (then x, then y).
-std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec)
+/// Lattice sites inside the container for beads of radius up to r_max, spaced 2 r_max + gap,
+/// sorted bottom-up (then x, then y).
+std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec, double r_max)
 {
-    const double r = spec.particle.radius, s = 2.0 * r + spec.init.lattice_gap, jit = spec.init.jitter;
+    const double r = r_max, s = 2.0 * r + spec.init.lattice_gap, jit = spec.init.jitter;
     const double margin = spec.init.lattice_gap + jit;
     std::vector<std::tuple<double, double, double>> sites;  // (z, x, y)
     if (spec.scenario == io::Scenario::Drum) {
@@ -145,7 +148,7 @@ void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::Partic
 Domain make_domain(const io::SimulationSpec& spec)
 {
     if (spec.scenario == io::Scenario::Box) return {spec.box.lo, spec.box.hi, spec.box.periodic};
-    const double pad = spec.particle.radius;
+    const double pad = io::radius_distribution(spec).max_radius();
     const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + pad, spec.drum.radius + pad);
     return {-half, half, {{false, false, false}}};
 }
@@ -174,11 +177,15 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
     } else {
         if (2.0 * spec.init.jitter > spec.init.lattice_gap)
             throw io::CaseError("init.jitter must be at most half of init.lattice_gap, or lattice neighbours overlap");
-        const std::int64_t n = particle_count(spec);
-        const std::vector<Vec3> sites = lattice_sites(spec);
-        if (n > static_cast<std::int64_t>(sites.size()))
-            throw io::CaseError("init.count: " + std::to_string(n) + " particles do not fit the " +
-                                std::to_string(sites.size()) + " lattice sites of the container");
+        const RadiusDistribution radii = io::radius_distribution(spec);
+        const std::int64_t n = particle_count(spec, radii);
+        const std::vector<Vec3> sites = lattice_sites(spec, radii.max_radius());
+        if (n > static_cast<std::int64_t>(sites.size())) {
+            std::ostringstream msg;
+            msg << "init.count: " << n << " particles do not fit the " << sites.size()
+                << " lattice sites of the container (spacing 2 x " << radii.max_radius() << " m + init.lattice_gap)";
+            throw io::CaseError(msg.str());
+        }
         particles.resize(static_cast<std::size_t>(n));
         for (std::int64_t k = 0; k < n; ++k) {
             io::ParticleRecord& p = particles[k];
@@ -186,7 +193,7 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
             p.x = sites[k] + spec.init.jitter * keyed_uniform_vec(spec.init.seed, p.id, 0);
             p.v = spec.init.speed * keyed_uniform_vec(spec.init.seed, p.id, 1);
             p.omega = Vec3::Zero();
-            p.radius = spec.particle.radius;
+            p.radius = keyed_radius(radii, spec.init.seed, p.id);
             p.film = 0.0;
             p.has_film = false;
         }
@@ -201,6 +208,11 @@ double max_radius(const std::vector<io::ParticleRecord>& particles)
     double r = 0.0;
     for (const auto& p : particles) r = std::max(r, p.radius);
     return r;
+}
+
+double grid_radius(const io::SimulationSpec& spec, double largest_bead)
+{
+    return std::max(largest_bead, io::radius_distribution(spec).max_radius());
 }
 
 Vec3 drum_angular_velocity(const io::SimulationSpec& spec, double t) noexcept

@@ -15,7 +15,8 @@ struct Domain {
     std::array<bool, 3> periodic;
 };
 
-/// Bounding box of the drum (padded by a particle radius) or the box.
+/// Bounding box of the drum (padded by the largest radius of the case's radius distribution,
+/// io/size_distribution.hpp) or the box.
 [[nodiscard]] Domain make_domain(const io::SimulationSpec& spec);
 
 /// The cell grid of `domain` with cells of edge >= cell_size; a grid that cannot be built (a
@@ -38,7 +39,10 @@ struct Domain {
 inline constexpr double k_max_initial_overlap = 0.05;
 
 /// The initial particles: a jittered simple-cubic lattice filled from the bottom (ids 1..N in
-/// order of height; jitter and velocities keyed by id), or the CSV file of the case.
+/// order of height; radii, jitter and velocities keyed by (init.seed, id)), or the CSV file of
+/// the case. The lattice spacing is 2 r_max + init.lattice_gap, r_max the largest radius the
+/// radius distribution can give; N is init.count, or fill x V_container x packing / E[V] with
+/// E[V] the distribution's mean bead volume.
 /// \throws io::CaseError when the lattice cannot hold the particles, a particle lies outside
 ///         the walls (naming its id), or two particles overlap by more than
 ///         k_max_initial_overlap of the smaller radius (naming both ids and the overlap).
@@ -54,5 +58,10 @@ inline constexpr double k_max_initial_overlap = 0.05;
 
 /// Largest particle radius of a list, m.
 [[nodiscard]] double max_radius(const std::vector<io::ParticleRecord>& particles);
+
+/// The radius the cell grid, the halo and the bridge reach are sized for, m: the largest bead's,
+/// and at least the largest radius of the case's distribution (particle.radius for a CSV source),
+/// the same for a run and its restart.
+[[nodiscard]] double grid_radius(const io::SimulationSpec& spec, double largest_bead);
 
 }  // namespace wetdem::drivers

@@ -36,7 +36,7 @@ Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
 {
-    set_up_grid(std::max(max_radius(particles), spec_.particle.radius));
+    set_up_grid(grid_radius(spec_, max_radius(particles)));
 
     // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
     // over ranks is the full per-cell count.

@@ -35,7 +35,7 @@ void Simulation::restore(const io::CheckpointState& state)
     // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
     double r_local = 0.0;
     for (const double r : in.radius) r_local = std::max(r_local, r);
-    set_up_grid(std::max(parallel::allreduce(r_local, parallel::Op::Max, comm_), spec_.particle.radius));
+    set_up_grid(grid_radius(spec_, parallel::allreduce(r_local, parallel::Op::Max, comm_)));
     std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
     for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);

@@ -73,6 +73,21 @@ foreach(_case drum_spun drum_spun_wet)
                        FIXTURES_REQUIRED invariance_${_case} PROCESSORS 3)
   list(APPEND _cli_tests invariance_${_case}_np3_rebalance)
 endforeach()
+# A polydisperse wet drum from its lattice (issue #16, tests/cli/drum_poly_wet.toml): the radii
+# are keyed by (seed, id) like the jitter, so every rank count inserts the same beads. It runs to
+# the case's own end time (settling, bridges at every contact, rotation), on 1, 2 and 3 ranks.
+set(_out ${CMAKE_BINARY_DIR}/invariance/drum_poly_wet)
+set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
+         --case ${_cli_dir}/drum_poly_wet.toml --max-liquid-drift 1e-12)
+add_test(NAME invariance_drum_poly_wet_np1 COMMAND ${_run} --np 1 --out ${_out}/np1)
+set_tests_properties(invariance_drum_poly_wet_np1 PROPERTIES FIXTURES_SETUP invariance_drum_poly_wet PROCESSORS 1)
+list(APPEND _cli_tests invariance_drum_poly_wet_np1)
+foreach(_np 2 3)
+  add_test(NAME invariance_drum_poly_wet_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1)
+  set_tests_properties(invariance_drum_poly_wet_np${_np} PROPERTIES
+                       FIXTURES_REQUIRED invariance_drum_poly_wet PROCESSORS ${_np})
+  list(APPEND _cli_tests invariance_drum_poly_wet_np${_np})
+endforeach()
 set_tests_properties(${_cli_tests} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 600)
 
 # Command-line errors: a non-zero exit code and exactly one "wetdem: error: ..." line on stderr
@@ -102,6 +117,20 @@ _cli_error_test(missing_case_file "no_such_case.toml"
                 ${_cli_wetdem2} ${_cli_dir}/no_such_case.toml --out ${_cli_error_out}/missing_case_file)
 _cli_error_test(output_dir "/proc/forbidden/x"
                 ${_cli_wetdem2} ${_cli_case} --out /proc/forbidden/x)
+# the radius distribution keys (issue #16), on the lattice drums of tests/cli/
+set(_cli_lattice_case ${_cli_dir}/drum_tiny.toml)
+_cli_error_test(radius_min_missing "'init.radius_min'"
+                ${_cli_wetdem2} ${_cli_lattice_case} --out ${_cli_error_out}/radius_min_missing
+                --set init.radius_distribution=normal --set init.radius_std=1e-4 --set init.radius_max=1.5e-3)
+_cli_error_test(radius_fractions_length "'init.radius_fractions'"
+                ${_cli_wetdem2} ${_cli_lattice_case} --out ${_cli_error_out}/radius_fractions_length
+                --set init.radius_distribution=discrete --set "init.radii=[1e-3, 1.25e-3]" --set "init.radius_fractions=[1]")
+_cli_error_test(radius_key_of_other_law "'init.radius_std' is given"
+                ${_cli_wetdem2} ${_cli_dir}/drum_poly_wet.toml --out ${_cli_error_out}/radius_key_of_other_law
+                --set init.radius_std=1e-4)
+_cli_error_test(radius_distribution_with_csv "'init.radius_distribution'"
+                ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/radius_distribution_with_csv
+                --set init.radius_distribution=uniform)
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================
