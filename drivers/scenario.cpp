@@ -30,11 +30,11 @@ std::int64_t particle_count(const io::SimulationSpec& spec, const RadiusDistribu
     return std::llround(solid * spec.init.packing_fraction / radii.mean_volume());
 }
 
-/// Lattice sites inside the container for beads of radius up to r_max, spaced 2 r_max + gap,
-/// sorted bottom-up (then x, then y).
-std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec, double r_max)
+/// Lattice sites inside the container for beads of radius up to r (the largest radius of the
+/// distribution), spaced 2 r + gap, sorted bottom-up (then x, then y).
+std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec, double r)
 {
-    const double r = r_max, s = 2.0 * r + spec.init.lattice_gap, jit = spec.init.jitter;
+    const double s = 2.0 * r + spec.init.lattice_gap, jit = spec.init.jitter;
     const double margin = spec.init.lattice_gap + jit;
     std::vector<std::tuple<double, double, double>> sites;  // (z, x, y)
     if (spec.scenario == io::Scenario::Drum) {
