@@ -161,6 +161,14 @@ foreach(_pair "1;1" "2;2" "2;3")
   list(APPEND _io4_tests io4_restart_exact_np${_np}_to_np${_np2})
 endforeach()
 
+# The same for the polydisperse wet drum from its lattice (issue #16): the restart rebuilds the
+# grid of the largest radius; 15 000 + 15 000 steps (bridges are forming), 2 -> 3 ranks.
+add_test(NAME io4_restart_exact_poly_np2_to_np3
+         COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_dir}/drum_poly_wet.toml --steps 30000 --dt 2.5e-6
+                 --np 2 --np-restart 3 --max-liquid-drift 1e-12 --out ${_io4_out}/exact_poly_2_3)
+set_tests_properties(io4_restart_exact_poly_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
+list(APPEND _io4_tests io4_restart_exact_poly_np2_to_np3)
+
 # A signal to mpiexec mid-run leaves a checkpoint from which the run finishes.
 foreach(_sig TERM USR1)
   add_test(NAME io4_restart_after_sig${_sig}
