@@ -105,6 +105,10 @@ void NeighborList::build(const ParticleStore& store, const CellGrid& grid, doubl
         std::sort(incidence.begin() + offset[i], incidence.begin() + offset[i + 1],
                   [&](const Incidence& a, const Incidence& b) { return partner_gid(a) < partner_gid(b); });
     }
+    slot_first.assign(first.size(), dump_slot());
+    slot_second.assign(first.size(), dump_slot());
+    for (std::size_t e = 0; e < incidence.size(); ++e)
+        (incidence[e].is_first ? slot_first : slot_second)[incidence[e].pair] = static_cast<std::uint32_t>(e);
 }
 
 }  // namespace wetdem

@@ -6,7 +6,9 @@
 // e.g. the liquid-bridge rupture distance). Owned-owned pairs appear once, owned-ghost pairs
 // once on each rank that sees them, ghost-ghost pairs never. For every owned particle the list
 // also keeps its incident pairs sorted by the partner's global id: summing pair results in that
-// order makes a particle's force independent of storage order and of the decomposition.
+// order makes a particle's force independent of storage order and of the decomposition. Each
+// pair also knows the incidence entry of each of its ends (slot_first, slot_second), so a pair
+// loop can write a result straight to the place where the owned particle's sum reads it.
 // The list stays valid while no particle has moved more than skin/2 since the build.
 #include "core/cell_grid.hpp"
 #include "core/particle_store.hpp"
@@ -47,6 +49,10 @@ public:
     std::vector<std::uint32_t> first, second;  ///< pair ends, gid[first] < gid[second]
     std::vector<std::uint32_t> offset;         ///< CSR offsets into `incidence`, size num_owned + 1
     std::vector<Incidence> incidence;
+    /// Incidence entry of first[p] (of second[p]) in `incidence`, or dump_slot() for a ghost end.
+    std::vector<std::uint32_t> slot_first, slot_second;
+    /// The slot index of every ghost end: one past the last incidence entry (write-only).
+    [[nodiscard]] std::uint32_t dump_slot() const noexcept { return static_cast<std::uint32_t>(incidence.size()); }
 
 private:
     std::uint64_t builds_ = 0;

@@ -88,7 +88,6 @@ std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)
     const ParticleStore& s = sim.particles();
     const NeighborList& list = sim.neighbor_list();
     const physics::PairResults& results = sim.pair_results();
-    const bool have_forces = results.exerts_force.size() == list.num_pairs();  // not before the first step of a restart
     std::vector<io::SnapshotContact> out;
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const ContactHistory& h = histories(sim)[p];
@@ -100,7 +99,7 @@ std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)
         c.first = s.gid[i];
         c.second = s.gid[j];
         c.overlap = s.radius[i] + s.radius[j] - dist;
-        c.normal_force = have_forces && results.exerts_force[p] && dist > 0.0 ? results.value[p].force_on_first.dot(d) / dist : 0.0;
+        c.normal_force = dist > 0.0 ? results.force_on_first(list, p).dot(d) / dist : 0.0;  // 0 before a restart's first step
         c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
         out.push_back(c);
     }

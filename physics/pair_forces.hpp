@@ -8,7 +8,10 @@
 //     contact, rupture beyond the rupture distance).
 //  2. gather: each owned particle adds the results of its incident pairs in the order of the
 //     partners' global ids (+f for the lower-gid end, -f for the other; negation is exact).
-// The sum, and with it the trajectory, is then the same on any number of ranks.
+// The sum, and with it the trajectory, is then the same on any number of ranks. Pass 1 writes
+// each end's share (force and torque on that particle) straight into the particle's incidence
+// entry (NeighborList::slot_first / slot_second), so pass 2 reads each particle's shares in one
+// run of memory; entries of pairs that exert nothing hold zeros (adding +0 changes no sum).
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
@@ -24,16 +27,20 @@
 
 namespace wetdem::physics {
 
-struct PairResult {
-    Vec3 force_on_first;
-    Vec3 torque_on_first;
-    Vec3 torque_on_second;
+/// A pair's force and torque on one of its particles.
+struct PairShare {
+    Vec3 force = Vec3::Zero();   ///< N
+    Vec3 torque = Vec3::Zero();  ///< N m
 };
 
-/// What pass 1 leaves for pass 2, one slot per listed pair, and the scratch space of both.
+/// What pass 1 leaves for pass 2, and the scratch space of pass 1.
 struct PairResults {
-    std::vector<PairResult> value;           ///< valid where exerts_force
-    std::vector<std::uint8_t> exerts_force;  ///< 1: the pair exerts a force this step (touching or bridged)
+    /// One per incidence entry of the list (and the dump slot last): the share of the entry's
+    /// pair on the entry's particle, zero where the pair exerts no force.
+    std::vector<PairShare> share;
+    std::uint64_t share_list_build = ~std::uint64_t{0};
+    std::vector<std::uint8_t> exerts_force;    ///< per pair, 1: it exerts a force this step (touching or bridged)
+    std::vector<std::uint8_t> exerted_before;  ///< exerts_force of the previous call (same list build)
     /// 0 only for a pair known not to be engaged (ContactHistory::engaged) at the end of the last
     /// call: its history is clear and pass 1 need not read it. Recomputed from the history when
     /// the list is rebuilt. It stays valid because between two calls a pair can only gain a
@@ -43,7 +50,14 @@ struct PairResults {
     ContactBatch touching;                     ///< this step's touching pairs
     BridgeBatch bridged;                       ///< this step's bridged pairs (liquid runs)
     std::vector<std::uint32_t> apart_engaged;  ///< this step's apart pairs that may be engaged
-    std::vector<std::uint32_t> incident;       ///< gather: one particle's incident pairs that exert a force
+    std::vector<std::uint8_t> touching_wet;    ///< per touching pair of the batch: 1 if bridged
+
+    /// Force of pair p on its lower-gid particle in the last call, N. \pre one end of p is owned
+    [[nodiscard]] Vec3 force_on_first(const NeighborList& list, std::size_t p) const noexcept
+    {
+        if (exerts_force.size() != list.num_pairs() || exerts_force[p] == 0) return Vec3::Zero();
+        return list.slot_first[p] != list.dump_slot() ? share[list.slot_first[p]].force : Vec3(-share[list.slot_second[p]].force);
+    }
 };
 
 /// Liquid event of a pair in the current step.
@@ -72,8 +86,13 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
-    results.value.resize(n_pairs);
-    results.exerts_force.resize(n_pairs);
+    if (results.share_list_build != list.build_count() || results.share.size() != list.incidence.size() + 1) {
+        results.share.assign(list.incidence.size() + 1, PairShare{});
+        results.exerts_force.assign(n_pairs, 0);
+        results.share_list_build = list.build_count();
+    }
+    std::swap(results.exerts_force, results.exerted_before);
+    results.exerts_force.assign(n_pairs, 0);
     events.assign(n_pairs, BridgeEvent::none);
     ContactBatch& batch = results.touching;
     batch.clear(n_pairs);
@@ -84,7 +103,6 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
         results.may_be_engaged_list_build = list.build_count();
     }
-    std::fill(results.exerts_force.begin(), results.exerts_force.end(), std::uint8_t{0});
     results.apart_engaged.resize(n_pairs);
     // Raw pointers: the stores below cannot then make the compiler reload the vectors' data
     // pointers in every iteration.
@@ -96,8 +114,11 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     const double* const radius = s.radius.data();
     const double* const mass = s.mass.data();
     ContactHistory* const hist = history.data();
-    PairResult* const res = results.value.data();
+    PairShare* const share = results.share.data();
+    const std::uint32_t* const slot_first = list.slot_first.data();
+    const std::uint32_t* const slot_second = list.slot_second.data();
     std::uint8_t* const exerts_force = results.exerts_force.data();
+    const std::uint8_t* const exerted_before = results.exerted_before.data();
     std::uint8_t* const may_be_engaged = results.may_be_engaged.data();
     std::uint32_t* const apart_engaged = results.apart_engaged.data();
     BridgeEvent* const ev = events.data();
@@ -149,42 +170,63 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         may_be_engaged[p] = h.wet;
         if (!h.wet) continue;
         exerts_force[p] = 1;  // apart, bridged
-        res[p] = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
         if (liquid != nullptr)
             bridges.add(p, to_lane(separation_vector(p)), radius[first[p]], radius[second[p]], h.bridge_volume());
+    }
+    const std::size_t n_apart_bridges = bridges.size();
+
+    // the pairs that exerted a force in the last call and exert none now leave zeros behind
+    for (std::size_t p = 0; p < n_pairs; ++p) {
+        if (exerted_before[p] <= exerts_force[p]) continue;
+        share[slot_first[p]] = PairShare{};
+        share[slot_second[p]] = PairShare{};
     }
 
     // 1d. the contact law over the touching pairs
     evaluate_contacts<Law>(batch, params, dt);
 
-    // 1e. results and springs back to the pairs' slots; the bridges of touching pairs staged
+    // 1e. springs back to the pairs' histories; the bridges of touching pairs staged
+    std::vector<std::uint8_t>& touching_wet = results.touching_wet;
+    touching_wet.assign(batch.size(), 0);
     for (std::size_t k = 0; k < batch.size(); ++k) {
         const std::uint32_t p = batch.tag[k];
         ContactHistory& h = hist[p];
-        PairResult& out = res[p];
         h.tangential_spring = to_vec3(batch.get(column::tangential_spring{}, k));
         h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
-        out.force_on_first = to_vec3(batch.get(column::force_on_i{}, k));
-        out.torque_on_first = to_vec3(batch.get(column::torque_on_i{}, k));
-        out.torque_on_second = to_vec3(batch.get(column::torque_on_j{}, k));
         h.touching = true;
         if (liquid == nullptr) continue;
+        touching_wet[k] = h.wet;
         if (h.wet) {
             bridges.add(p, batch.get(column::d{}, k), radius[first[p]], radius[second[p]], h.bridge_volume());
         } else if (!h.formed_dry) {
             ev[p] = BridgeEvent::form;
         }
     }
-    if (liquid == nullptr) return;
 
-    // 1f. the capillary forces, added to the pairs' results, or the ruptures
-    evaluate_bridges(bridges, *liquid);
-    for (std::size_t k = 0; k < bridges.size(); ++k) {
-        const std::uint32_t p = bridges.tag[k];
-        if (bridges.get(column::ruptures{}, k) != 0.0)
-            ev[p] = BridgeEvent::rupture;
+    // 1f. the capillary forces
+    if (liquid != nullptr) evaluate_bridges(bridges, *liquid);
+    auto add_capillary_force = [&](std::size_t b, Vec3& f) {  // or, where the bridge ruptures, its event
+        if (bridges.get(column::ruptures{}, b) == 0.0)
+            f += to_vec3(bridges.get(column::force_on_first{}, b));
         else
-            res[p].force_on_first += to_vec3(bridges.get(column::force_on_first{}, k));
+            ev[bridges.tag[b]] = BridgeEvent::rupture;
+    };
+
+    // 1g. each end's share written once: F = F_contact (+ F_capillary) on the first end, -F on the
+    //     other (negation is exact, so the sums are those of adding F_contact and F_capillary)
+    for (std::size_t k = 0, b = n_apart_bridges; k < batch.size(); ++k) {
+        const std::uint32_t p = batch.tag[k];
+        Vec3 f = to_vec3(batch.get(column::force_on_i{}, k));
+        if (touching_wet[k]) add_capillary_force(b++, f);
+        share[slot_first[p]] = {f, to_vec3(batch.get(column::torque_on_i{}, k))};
+        share[slot_second[p]] = {-f, to_vec3(batch.get(column::torque_on_j{}, k))};
+    }
+    for (std::size_t b = 0; b < n_apart_bridges; ++b) {
+        const std::uint32_t p = bridges.tag[b];
+        Vec3 f = Vec3::Zero();
+        add_capillary_force(b, f);
+        share[slot_first[p]] = {f, Vec3::Zero()};
+        share[slot_second[p]] = {-f, Vec3::Zero()};
     }
 }
 
