@@ -21,6 +21,7 @@
 #include "physics/contact_law.hpp"
 #include "physics/liquid_bridge.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -32,6 +33,10 @@ struct PairShare {
     Vec3 force = Vec3::Zero();   ///< N
     Vec3 torque = Vec3::Zero();  ///< N m
 };
+
+/// Pairs are staged and evaluated in blocks of this many, so that a block's columns stay in the
+/// first cache levels between staging, the law and the write-back.
+constexpr std::size_t k_pair_block = 256;
 
 /// What pass 1 leaves for pass 2, and the scratch space of pass 1.
 struct PairResults {
@@ -47,10 +52,10 @@ struct PairResults {
     /// bridge while it touches (the liquid events).
     std::vector<std::uint8_t> may_be_engaged;
     std::uint64_t may_be_engaged_list_build = ~std::uint64_t{0};
-    ContactBatch touching;                     ///< this step's touching pairs
-    BridgeBatch bridged;                       ///< this step's bridged pairs (liquid runs)
-    std::vector<std::uint32_t> apart_engaged;  ///< this step's apart pairs that may be engaged
-    std::vector<std::uint8_t> touching_wet;    ///< per touching pair of the batch: 1 if bridged
+    std::vector<std::uint32_t> touching_pairs;  ///< this step's touching pairs
+    std::vector<std::uint32_t> apart_engaged;   ///< this step's apart pairs that may be engaged, then the bridged ones
+    ContactBatch touching;                      ///< one block of touching pairs
+    BridgeBatch bridged;                        ///< one block of bridged pairs (liquid runs)
 
     /// Force of pair p on its lower-gid particle in the last call, N. \pre one end of p is owned
     [[nodiscard]] Vec3 force_on_first(const NeighborList& list, std::size_t p) const noexcept
@@ -72,11 +77,142 @@ inline void open_contact(ContactHistory& h) noexcept
     h.formed_dry = false;
 }
 
-/// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged in results.touching and
-/// evaluated together (physics/contact_batch.hpp). Between two calls with the same list build the
-/// history may change only by the liquid events (see PairResults::may_be_engaged). `between`
-/// runs once the pairs of two owned particles are done and before any ghost is read (the ghosts'
-/// halo update can finish there).
+namespace pair_pass {
+
+/// What pass 1 reads and writes, as raw pointers (no vector reloads inside the loops).
+struct Arrays {
+    const std::uint32_t* first;
+    const std::uint32_t* second;
+    const std::uint32_t* slot_first;
+    const std::uint32_t* slot_second;
+    const Vec3* x;
+    const Vec3* v;
+    const Vec3* omega;
+    const double* radius;
+    const double* mass;
+    const CellGrid* grid;
+    bool periodic;
+    ContactHistory* hist;
+    PairShare* share;
+    BridgeEvent* events;
+
+    /// x_first - x_second of pair p (minimum image), m.
+    [[nodiscard]] Vec3 separation(std::uint32_t p) const noexcept
+    {
+        const Vec3 d = x[first[p]] - x[second[p]];
+        return periodic ? grid->minimum_image(d) : d;
+    }
+    /// Writes pair p's shares: f and torque_first on the first end, -f and torque_second on the other.
+    void put_shares(std::uint32_t p, const Vec3& f, const Vec3& torque_first, const Vec3& torque_second) const noexcept
+    {
+        share[slot_first[p]] = {f, torque_first};
+        share[slot_second[p]] = {-f, torque_second};
+    }
+};
+
+/// 1a, pairs [begin, end): the touching ones appended to touching[n_touching...] (their
+/// exerts_force and may_be_engaged set), the apart ones that may be engaged to apart[n_apart...].
+/// Without branches: most listed pairs are apart, dry and clear, and only pass through.
+inline void classify(const Arrays& a, std::size_t begin, std::size_t end, std::uint8_t* __restrict exerts_force,
+                     std::uint8_t* __restrict may_be_engaged, std::uint32_t* __restrict touching, std::size_t& n_touching,
+                     std::uint32_t* __restrict apart, std::size_t& n_apart) noexcept
+{
+    const std::uint32_t* __restrict const first = a.first;
+    const std::uint32_t* __restrict const second = a.second;
+    const Vec3* __restrict const x = a.x;
+    const double* __restrict const radius = a.radius;
+    std::size_t n_t = n_touching, n_a = n_apart;
+    for (std::size_t p = begin; p < end; ++p) {
+        const std::uint32_t i = first[p], j = second[p];
+        Vec3 d = x[i] - x[j];
+        if (a.periodic) d = a.grid->minimum_image(d);
+        const double reach = radius[i] + radius[j];
+        const bool is_touching = d.squaredNorm() < reach * reach;
+        touching[n_t] = static_cast<std::uint32_t>(p);
+        apart[n_a] = static_cast<std::uint32_t>(p);
+        n_t += static_cast<std::size_t>(is_touching);
+        n_a += static_cast<std::size_t>(!is_touching & (may_be_engaged[p] != 0));
+        exerts_force[p] = static_cast<std::uint8_t>(is_touching);
+        may_be_engaged[p] = static_cast<std::uint8_t>(may_be_engaged[p] | static_cast<std::uint8_t>(is_touching));
+    }
+    n_touching = n_t;
+    n_apart = n_a;
+}
+
+/// Adds bridge b's capillary force to f, or, where the bridge ruptures, records its event.
+inline void add_capillary_force(const BridgeBatch& bridges, std::size_t b, BridgeEvent* events, Vec3& f) noexcept
+{
+    if (bridges.get(column::ruptures{}, b) == 0.0)
+        f += to_vec3(bridges.get(column::force_on_first{}, b));
+    else
+        events[bridges.tag[b]] = BridgeEvent::rupture;
+}
+
+/// 1c, one block of touching pairs: staged, the law, the springs back to the histories, the
+/// bridges of the block, then each end's share written once: F = F_contact (+ F_capillary) on
+/// the first end, -F on the other (negation is exact, so the sums are those of adding F_contact
+/// and F_capillary). A touching pair without a bridge that did not form dry gets a formation event.
+template <class Law>
+void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count, const typename Law::Params& params,
+                    const LiquidBridgeParams* liquid, double dt, ContactBatch& batch, BridgeBatch& bridges)
+{
+    batch.clear(k_pair_block);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
+        const ContactHistory& h = a.hist[p];
+        batch.push(p);
+        batch.put(column::d{}, k, to_lane(a.separation(p)));
+        batch.stage(k, to_lane(Vec3(a.v[i] - a.v[j])), to_lane(a.omega[i]), to_lane(a.omega[j]), a.radius[i], a.radius[j],
+                    a.mass[i], a.mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
+    }
+    evaluate_contacts<Law>(batch, params, dt);
+    std::uint8_t wet[k_pair_block];
+    bridges.clear(liquid != nullptr ? k_pair_block : 0);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t p = pairs[k];
+        ContactHistory& h = a.hist[p];
+        h.tangential_spring = to_vec3(batch.get(column::tangential_spring{}, k));
+        h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
+        h.touching = true;
+        wet[k] = liquid != nullptr && h.wet;
+        if (wet[k])
+            bridges.add(p, batch.get(column::d{}, k), a.radius[a.first[p]], a.radius[a.second[p]], h.bridge_volume());
+        else if (liquid != nullptr && !h.wet && !h.formed_dry)
+            a.events[p] = BridgeEvent::form;
+    }
+    if (bridges.size() != 0) evaluate_bridges(bridges, *liquid);
+    for (std::size_t k = 0, b = 0; k < count; ++k) {
+        Vec3 f = to_vec3(batch.get(column::force_on_i{}, k));
+        if (wet[k]) add_capillary_force(bridges, b++, a.events, f);
+        a.put_shares(pairs[k], f, to_vec3(batch.get(column::torque_on_i{}, k)), to_vec3(batch.get(column::torque_on_j{}, k)));
+    }
+}
+
+/// 1d, one block of bridged pairs that are apart: the capillary force alone (zero where the bridge
+/// ruptures, which records its event).
+inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
+                               const LiquidBridgeParams& liquid, BridgeBatch& bridges)
+{
+    bridges.clear(k_pair_block);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t p = pairs[k];
+        bridges.add(p, to_lane(a.separation(p)), a.radius[a.first[p]], a.radius[a.second[p]], a.hist[p].bridge_volume());
+    }
+    evaluate_bridges(bridges, liquid);
+    for (std::size_t k = 0; k < count; ++k) {
+        Vec3 f = Vec3::Zero();
+        add_capillary_force(bridges, k, a.events, f);
+        a.put_shares(pairs[k], f, Vec3::Zero(), Vec3::Zero());
+    }
+}
+
+}  // namespace pair_pass
+
+/// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged and evaluated in blocks
+/// (physics/contact_batch.hpp). Between two calls with the same list build the history may
+/// change only by the liquid events (see PairResults::may_be_engaged). `between` runs once the
+/// pairs of two owned particles are classified and before any ghost is read (the ghosts' halo
+/// update can finish there).
 /// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
@@ -92,141 +228,57 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
         results.share_list_build = list.build_count();
     }
     std::swap(results.exerts_force, results.exerted_before);
-    results.exerts_force.assign(n_pairs, 0);
+    results.exerts_force.resize(n_pairs);
     events.assign(n_pairs, BridgeEvent::none);
-    ContactBatch& batch = results.touching;
-    batch.clear(n_pairs);
-    BridgeBatch& bridges = results.bridged;
-    bridges.clear(liquid != nullptr ? n_pairs : 0);
     if (results.may_be_engaged_list_build != list.build_count() || results.may_be_engaged.size() != n_pairs) {
         results.may_be_engaged.resize(n_pairs);
         for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
         results.may_be_engaged_list_build = list.build_count();
     }
+    results.touching_pairs.resize(n_pairs);
     results.apart_engaged.resize(n_pairs);
-    // Raw pointers: the stores below cannot then make the compiler reload the vectors' data
-    // pointers in every iteration.
-    const std::uint32_t* const first = list.first.data();
-    const std::uint32_t* const second = list.second.data();
-    const Vec3* const x = s.x.data();
-    const Vec3* const v = s.v.data();
-    const Vec3* const omega = s.omega.data();
-    const double* const radius = s.radius.data();
-    const double* const mass = s.mass.data();
-    ContactHistory* const hist = history.data();
-    PairShare* const share = results.share.data();
-    const std::uint32_t* const slot_first = list.slot_first.data();
-    const std::uint32_t* const slot_second = list.slot_second.data();
+    const pair_pass::Arrays a{list.first.data(), list.second.data(), list.slot_first.data(), list.slot_second.data(),
+                              s.x.data(),        s.v.data(),      s.omega.data(),      s.radius.data(),
+                              s.mass.data(),     &grid,           grid.any_periodic(), history.data(),
+                              results.share.data(), events.data()};
     std::uint8_t* const exerts_force = results.exerts_force.data();
-    const std::uint8_t* const exerted_before = results.exerted_before.data();
     std::uint8_t* const may_be_engaged = results.may_be_engaged.data();
-    std::uint32_t* const apart_engaged = results.apart_engaged.data();
-    BridgeEvent* const ev = events.data();
-    const bool periodic = grid.any_periodic();
-    auto separation_vector = [&](std::size_t p) {
-        const Vec3 d = x[first[p]] - x[second[p]];
-        return periodic ? grid.minimum_image(d) : d;
-    };
+    std::uint32_t* const touching = results.touching_pairs.data();
+    std::uint32_t* const apart = results.apart_engaged.data();
 
-    // 1a. without branches: the touching pairs (their d staged at once) and the apart pairs that
-    //     may be engaged; the others (most listed pairs: apart, dry, history clear) exert nothing and
-    //     keep their clear history. 1b. the rest of the touching pairs staged. First for the
-    //     pairs of two owned particles, then (after `between`, e.g. the ghosts' update) the others.
-    batch.tag.resize(n_pairs);
-    std::uint32_t* const touching_pair = batch.tag.data();
-    const StagedView<ContactColumns> staged = batch.view();
+    // 1a. the pairs of two owned particles, then (after `between`, e.g. the ghosts' update) the others
     std::size_t n_touching = 0, n_apart = 0;
-    auto classify_and_stage = [&](std::size_t p_begin, std::size_t p_end) {
-        const std::size_t k_begin = n_touching;
-        for (std::size_t p = p_begin; p < p_end; ++p) {
-            const Vec3 d = separation_vector(p);
-            const double reach = radius[first[p]] + radius[second[p]];
-            const bool touching = d.squaredNorm() < reach * reach;
-            staged.put(column::d{}, n_touching, to_lane(d));
-            touching_pair[n_touching] = static_cast<std::uint32_t>(p);
-            apart_engaged[n_apart] = static_cast<std::uint32_t>(p);
-            n_touching += static_cast<std::size_t>(touching);
-            n_apart += static_cast<std::size_t>(!touching & (may_be_engaged[p] != 0));
-        }
-        for (std::size_t k = k_begin; k < n_touching; ++k) {
-            const std::uint32_t p = touching_pair[k], i = first[p], j = second[p];
-            const ContactHistory& h = hist[p];
-            exerts_force[p] = 1;
-            may_be_engaged[p] = 1;
-            batch.stage(k, to_lane(Vec3(v[i] - v[j])), to_lane(omega[i]), to_lane(omega[j]), radius[i], radius[j],
-                        mass[i], mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
-        }
-    };
-    classify_and_stage(0, list.num_local_pairs());
+    pair_pass::classify(a, 0, list.num_local_pairs(), exerts_force, may_be_engaged, touching, n_touching, apart, n_apart);
     if (between) between();
-    classify_and_stage(list.num_local_pairs(), n_pairs);
-    batch.tag.resize(n_touching);
+    pair_pass::classify(a, list.num_local_pairs(), n_pairs, exerts_force, may_be_engaged, touching, n_touching, apart, n_apart);
 
-    // 1c. the contacts of the apart pairs that may be engaged open; their bridges staged
+    // 1b. the contacts of the apart pairs that may be engaged open; the bridged ones kept
+    std::size_t n_bridged_apart = 0;
     for (std::size_t c = 0; c < n_apart; ++c) {
-        const std::uint32_t p = apart_engaged[c];
-        ContactHistory& h = hist[p];
+        const std::uint32_t p = apart[c];
+        ContactHistory& h = history[p];
         if (h.touching || h.formed_dry) open_contact(h);
         may_be_engaged[p] = h.wet;
-        if (!h.wet) continue;
-        exerts_force[p] = 1;  // apart, bridged
-        if (liquid != nullptr)
-            bridges.add(p, to_lane(separation_vector(p)), radius[first[p]], radius[second[p]], h.bridge_volume());
+        exerts_force[p] = h.wet;  // apart, bridged
+        apart[n_bridged_apart] = p;
+        n_bridged_apart += h.wet;
     }
-    const std::size_t n_apart_bridges = bridges.size();
-
     // the pairs that exerted a force in the last call and exert none now leave zeros behind
-    for (std::size_t p = 0; p < n_pairs; ++p) {
-        if (exerted_before[p] <= exerts_force[p]) continue;
-        share[slot_first[p]] = PairShare{};
-        share[slot_second[p]] = PairShare{};
-    }
+    const std::uint8_t* const exerted_before = results.exerted_before.data();
+    for (std::size_t p = 0; p < n_pairs; ++p)
+        if (exerted_before[p] > exerts_force[p]) a.put_shares(static_cast<std::uint32_t>(p), Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
 
-    // 1d. the contact law over the touching pairs
-    evaluate_contacts<Law>(batch, params, dt);
-
-    // 1e. springs back to the pairs' histories; the bridges of touching pairs staged
-    std::vector<std::uint8_t>& touching_wet = results.touching_wet;
-    touching_wet.assign(batch.size(), 0);
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-        const std::uint32_t p = batch.tag[k];
-        ContactHistory& h = hist[p];
-        h.tangential_spring = to_vec3(batch.get(column::tangential_spring{}, k));
-        h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
-        h.touching = true;
-        if (liquid == nullptr) continue;
-        touching_wet[k] = h.wet;
-        if (h.wet) {
-            bridges.add(p, batch.get(column::d{}, k), radius[first[p]], radius[second[p]], h.bridge_volume());
-        } else if (!h.formed_dry) {
-            ev[p] = BridgeEvent::form;
-        }
-    }
-
-    // 1f. the capillary forces
-    if (liquid != nullptr) evaluate_bridges(bridges, *liquid);
-    auto add_capillary_force = [&](std::size_t b, Vec3& f) {  // or, where the bridge ruptures, its event
-        if (bridges.get(column::ruptures{}, b) == 0.0)
-            f += to_vec3(bridges.get(column::force_on_first{}, b));
+    // 1c. the touching pairs, block by block
+    for (std::size_t k = 0; k < n_touching; k += k_pair_block)
+        pair_pass::touching_block<Law>(a, touching + k, std::min(k_pair_block, n_touching - k), params, liquid, dt,
+                                       results.touching, results.bridged);
+    // 1d. the bridged pairs that are apart (a run without liquid has none; zeros kept all the same)
+    for (std::size_t k = 0; k < n_bridged_apart; k += k_pair_block) {
+        const std::size_t count = std::min(k_pair_block, n_bridged_apart - k);
+        if (liquid != nullptr)
+            pair_pass::apart_bridge_block(a, apart + k, count, *liquid, results.bridged);
         else
-            ev[bridges.tag[b]] = BridgeEvent::rupture;
-    };
-
-    // 1g. each end's share written once: F = F_contact (+ F_capillary) on the first end, -F on the
-    //     other (negation is exact, so the sums are those of adding F_contact and F_capillary)
-    for (std::size_t k = 0, b = n_apart_bridges; k < batch.size(); ++k) {
-        const std::uint32_t p = batch.tag[k];
-        Vec3 f = to_vec3(batch.get(column::force_on_i{}, k));
-        if (touching_wet[k]) add_capillary_force(b++, f);
-        share[slot_first[p]] = {f, to_vec3(batch.get(column::torque_on_i{}, k))};
-        share[slot_second[p]] = {-f, to_vec3(batch.get(column::torque_on_j{}, k))};
-    }
-    for (std::size_t b = 0; b < n_apart_bridges; ++b) {
-        const std::uint32_t p = bridges.tag[b];
-        Vec3 f = Vec3::Zero();
-        add_capillary_force(b, f);
-        share[slot_first[p]] = {f, Vec3::Zero()};
-        share[slot_second[p]] = {-f, Vec3::Zero()};
+            for (std::size_t c = 0; c < count; ++c) a.put_shares(apart[k + c], Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
     }
 }
 
