@@ -101,6 +101,30 @@ std::size_t ParticleStore::unpack(std::size_t i, std::uint32_t policy, const std
     return offset;
 }
 
+void ParticleStore::pack_columns(const std::vector<std::uint32_t>& indices, std::uint32_t policy,
+                                 std::vector<std::byte>& buf) const
+{
+    buf.resize(indices.size() * bytes_per_particle(policy));
+    std::byte* out = buf.data();
+    for_each_field(policy, [&indices, &out](const FieldInfo&, const auto& vec) {
+        constexpr std::size_t bytes = sizeof(vec[0]);
+        for (const std::uint32_t i : indices) {
+            std::memcpy(out, static_cast<const void*>(&vec[i]), bytes);
+            out += bytes;
+        }
+    });
+}
+
+std::size_t ParticleStore::unpack_columns(std::size_t first, std::size_t n, std::uint32_t policy, const std::byte* buf)
+{
+    std::size_t offset = 0;
+    for_each_field(policy, [first, n, buf, &offset](const FieldInfo&, auto& vec) {
+        std::memcpy(static_cast<void*>(&vec[first]), buf + offset, n * sizeof(vec[0]));
+        offset += n * sizeof(vec[0]);
+    });
+    return offset;
+}
+
 std::size_t ParticleStore::unpack_new_owned(std::uint32_t policy, const std::byte* buf, std::size_t offset)
 {
     if (num_ghost() != 0) throw std::logic_error("ParticleStore::unpack_new_owned: ghosts present");

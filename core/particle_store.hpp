@@ -70,6 +70,14 @@ public:
     /// Reads one particle's fields of a policy from buf at offset into slot i; returns the new offset.
     std::size_t unpack(std::size_t i, std::uint32_t policy, const std::byte* buf, std::size_t offset);
 
+    /// Writes the fields of a policy of particles indices[0], indices[1], ... into buf (resized to
+    /// fit), field by field: the first field of every particle, then the second, ...
+    void pack_columns(const std::vector<std::uint32_t>& indices, std::uint32_t policy, std::vector<std::byte>& buf) const;
+
+    /// Reads n particles' fields of a policy, as pack_columns wrote them, into slots first ..
+    /// first + n - 1 (one copy per field); returns the bytes read.
+    std::size_t unpack_columns(std::size_t first, std::size_t n, std::uint32_t policy, const std::byte* buf);
+
     /// Appends a new owned particle from its packed fields of `policy` (the others zero). \pre no ghosts
     std::size_t unpack_new_owned(std::uint32_t policy, const std::byte* buf, std::size_t offset);
 

@@ -75,8 +75,7 @@ void Halo::start_update(ParticleStore& store) const
                   "MPI_Irecv");
     }
     for (std::size_t k = 0; k < send_ranks_.size(); ++k) {
-        send_buf_[k].clear();
-        for (auto i : send_index_[k]) store.pack(i, on_ghost_update, send_buf_[k]);
+        store.pack_columns(send_index_[k], on_ghost_update, send_buf_[k]);
         requests_.emplace_back();
         check_mpi(MPI_Isend(send_buf_[k].data(), static_cast<int>(send_buf_[k].size()), MPI_BYTE, send_ranks_[k], tag,
                             comm_, &requests_.back()),
@@ -90,11 +89,8 @@ void Halo::finish_update(ParticleStore& store) const
     if (!update_pending_) return;
     update_pending_ = false;
     check_mpi(MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-    for (std::size_t k = 0; k < recv_ranks_.size(); ++k) {
-        std::size_t offset = 0;
-        for (std::size_t g = 0; g < recv_count_[k]; ++g)
-            offset = store.unpack(recv_first_[k] + g, on_ghost_update, recv_buf_[k].data(), offset);
-    }
+    for (std::size_t k = 0; k < recv_ranks_.size(); ++k)
+        store.unpack_columns(recv_first_[k], recv_count_[k], on_ghost_update, recv_buf_[k].data());
 }
 
 std::size_t Halo::ghost_source_index(std::size_t slot) const noexcept
