@@ -13,18 +13,13 @@ PairKey key_of(std::size_t p, const ParticleStore& store, const NeighborList& li
 
 }  // namespace
 
-std::size_t PairKeyHash::operator()(const PairKey& k) const noexcept
-{
-    return static_cast<std::size_t>(mix64(k.first * 0x9e3779b97f4a7c15ULL ^ k.second));
-}
-
 void ContactStore::save_engaged(const ParticleStore& store, const NeighborList& list)
 {
-    saved_.clear();
+    saved_.clear(list.num_pairs());
     keys_.resize(list.num_pairs());
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         keys_[p] = key_of(p, store, list);
-        if (histories_[p].engaged()) saved_[keys_[p]] = histories_[p];
+        if (histories_[p].engaged()) saved_.assign(keys_[p], histories_[p]);
     }
 }
 
@@ -38,7 +33,7 @@ std::vector<HistoryRecord> ContactStore::records_of(std::size_t i, const Neighbo
 
 void ContactStore::adopt(const std::vector<HistoryRecord>& records)
 {
-    for (const HistoryRecord& r : records) saved_[r.key] = r.history;
+    for (const HistoryRecord& r : records) saved_.assign(r.key, r.history);
 }
 
 std::vector<std::pair<std::uint32_t, std::uint32_t>> ContactStore::bridged_pairs(const ParticleStore& store) const
@@ -46,11 +41,11 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> ContactStore::bridged_pairs
     std::unordered_map<GlobalId, std::uint32_t> local;
     for (std::size_t i = 0; i < store.size(); ++i) local[store.gid[i]] = static_cast<std::uint32_t>(i);
     std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-    for (const auto& [key, h] : saved_) {
-        if (!h.wet) continue;
+    saved_.for_each([&](const PairKey& key, const ContactHistory& h) {
+        if (!h.wet) return;
         const auto a = local.find(key.first), b = local.find(key.second);
         if (a != local.end() && b != local.end()) out.emplace_back(a->second, b->second);
-    }
+    });
     return out;
 }
 
@@ -60,13 +55,15 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
     histories_.assign(list.num_pairs(), ContactHistory{});
     std::size_t listed_bridges = 0;
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
-        const auto it = saved_.find(key_of(p, store, list));
-        if (it == saved_.end()) continue;
-        histories_[p] = it->second;
-        listed_bridges += it->second.wet;
+        const ContactHistory* saved = saved_.find(key_of(p, store, list));
+        if (saved == nullptr) continue;
+        histories_[p] = *saved;
+        listed_bridges += saved->wet;
     }
     std::size_t saved_bridges = 0;
-    for (const auto& [key, h] : saved_) saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
+    saved_.for_each([&](const PairKey& key, const ContactHistory& h) {
+        saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
+    });
     return saved_bridges - listed_bridges;
 }
 

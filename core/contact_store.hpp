@@ -11,6 +11,7 @@
 // No MPI: the records travel through parallel/ (migration, checkpoint redistribution).
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
+#include "core/pair_table.hpp"
 #include "core/particle_store.hpp"
 
 #include <cstddef>
@@ -21,14 +22,6 @@
 
 namespace wetdem {
 
-/// Key of a contact: the two global ids, lower first.
-struct PairKey {
-    GlobalId first, second;
-    bool operator==(const PairKey& o) const noexcept { return first == o.first && second == o.second; }
-};
-struct PairKeyHash {
-    std::size_t operator()(const PairKey& k) const noexcept;
-};
 
 /// A contact's history with its key, as it travels between ranks (parallel/records.hpp).
 struct HistoryRecord {
@@ -49,7 +42,7 @@ public:
     /// the ghosts have been removed from the store).
     [[nodiscard]] std::vector<HistoryRecord> records_of(std::size_t i, const NeighborList& list) const;
     /// Forgets every saved history.
-    void clear_saved() noexcept { saved_.clear(); }
+    void clear_saved() { saved_.clear(); }
     /// Adds (or replaces) saved histories.
     void adopt(const std::vector<HistoryRecord>& records);
     /// Local index pairs of the saved bridges whose two particles are both in the store: the
@@ -66,7 +59,7 @@ public:
 private:
     std::vector<ContactHistory> histories_;
     std::vector<PairKey> keys_;  // of the pairs of the list save_engaged() saw (valid after its ghosts are gone)
-    std::unordered_map<PairKey, ContactHistory, PairKeyHash> saved_;
+    PairTable<ContactHistory> saved_;
 };
 
 }  // namespace wetdem
