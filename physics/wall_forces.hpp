@@ -18,6 +18,7 @@
 #include "physics/staged_columns.hpp"
 #include "physics/walls.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -79,23 +80,29 @@ template <class Law>
 void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std::vector<WallCandidate>& candidates,
                      const typename Law::Params& p, double dt, StateBatch& scratch) noexcept
 {
-    scratch.clear(candidates.size());
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-        const WallCandidate& c = candidates[k];
-        WallHistory& h = s.wall_history[c.particle][c.wall];
-        PairState state;
-        if (wall_pair_state(s, c.particle, walls[c.wall], h, state))
-            scratch.add(static_cast<std::uint32_t>(k), state, to_lane(h.tangential_spring), to_lane(h.rolling_spring));
-    }
-    evaluate_states<Law>(scratch, p, dt);
-    for (std::size_t k = 0; k < scratch.size(); ++k) {
-        const WallCandidate& c = candidates[scratch.tag[k]];
-        WallHistory& h = s.wall_history[c.particle][c.wall];
-        h.tangential_spring = to_vec3(scratch.get(column::tangential_spring{}, k));
-        h.rolling_spring = to_vec3(scratch.get(column::rolling_spring{}, k));
-        h.touching = true;
-        s.force[c.particle] += to_vec3(scratch.get(column::force_on_i{}, k));
-        s.torque[c.particle] += to_vec3(scratch.get(column::torque_on_i{}, k));
+    // in blocks of k_wall_block candidates, so that a block's columns stay in the first cache
+    // levels; the forces are added in candidate order all the same
+    constexpr std::size_t k_wall_block = 256;
+    for (std::size_t begin = 0; begin < candidates.size(); begin += k_wall_block) {
+        const std::size_t end = std::min(candidates.size(), begin + k_wall_block);
+        scratch.clear(k_wall_block);
+        for (std::size_t k = begin; k < end; ++k) {
+            const WallCandidate& c = candidates[k];
+            WallHistory& h = s.wall_history[c.particle][c.wall];
+            PairState state;
+            if (wall_pair_state(s, c.particle, walls[c.wall], h, state))
+                scratch.add(static_cast<std::uint32_t>(k), state, to_lane(h.tangential_spring), to_lane(h.rolling_spring));
+        }
+        evaluate_states<Law>(scratch, p, dt);
+        for (std::size_t k = 0; k < scratch.size(); ++k) {
+            const WallCandidate& c = candidates[scratch.tag[k]];
+            WallHistory& h = s.wall_history[c.particle][c.wall];
+            h.tangential_spring = to_vec3(scratch.get(column::tangential_spring{}, k));
+            h.rolling_spring = to_vec3(scratch.get(column::rolling_spring{}, k));
+            h.touching = true;
+            s.force[c.particle] += to_vec3(scratch.get(column::force_on_i{}, k));
+            s.torque[c.particle] += to_vec3(scratch.get(column::torque_on_i{}, k));
+        }
     }
 }
 
