@@ -148,19 +148,12 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
             end[0].added = end[1].added = 0.0;
             continue;
         }
-        const double v_max = pair_max_volume(s, list, params, p);
-        const double total = end[0].share + end[1].share;
-        double excess_first = 0.0, excess_second = 0.0;
-        if (total > v_max) {
-            const double excess = total - v_max;
-            const double added = end[0].added + end[1].added;
-            excess_first = added > 0.0 ? excess * (end[0].added / added) : 0.5 * excess;
-            excess_second = excess - excess_first;
-        }
-        h.share_first = end[0].share - excess_first;
-        h.share_second = end[1].share - excess_second;
-        end[0].added = excess_first;
-        end[1].added = excess_second;
+        const BridgeExcess excess = split_bridge_excess(end[0].share, end[1].share, end[0].added, end[1].added,
+                                                        pair_max_volume(s, list, params, p));
+        h.share_first = end[0].share - excess.first;
+        h.share_second = end[1].share - excess.second;
+        end[0].added = excess.first;
+        end[1].added = excess.second;
     }
     // Excess back to the owned films, partners in id order.
     for (const std::uint32_t i : owned_ends(s, list, step.touched_pairs()))

@@ -25,6 +25,7 @@
 #include "physics/liquid_bridge.hpp"
 #include "physics/pair_forces.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace wetdem::physics {
@@ -61,6 +62,32 @@ private:
     std::vector<std::uint32_t> touched_;
     std::uint32_t now_ = 0;
 };
+
+/// The liquid the two ends of a capped bridge take back into their films, m^3.
+struct BridgeExcess {
+    double first = 0.0, second = 0.0;
+};
+
+/// The cap of a bridge that received liquid (phase C): with the ends' shares s_0, s_1 after
+/// phase A and the liquid a_0, a_1 each added there, the excess E = s_0 + s_1 - V_max (when
+/// positive) goes back in proportion to what each end added (half each when neither added):
+///   E_0 = E a_0 / (a_0 + a_1),   E_1 = E - E_0,
+/// each at most the end's own share. Exactly, E_k <= a_k <= s_k; in floating point E_k can
+/// exceed s_k by an ulp of V_max (e.g. s_1 = a_1 when the end held nothing and the bridge sat at
+/// V_max), which would leave a share of -1e-25 m^3; the bridge keeps that ulp instead. Units m^3.
+[[nodiscard]] inline BridgeExcess split_bridge_excess(double share_first, double share_second, double added_first,
+                                                      double added_second, double v_max) noexcept
+{
+    BridgeExcess out;
+    const double total = share_first + share_second;
+    if (!(total > v_max)) return out;
+    const double excess = total - v_max;
+    const double added = added_first + added_second;
+    const double first = added > 0.0 ? excess * (added_first / added) : 0.5 * excess;
+    out.first = std::min(first, share_first);
+    out.second = std::min(excess - first, share_second);
+    return out;
+}
 
 /// Phase A. \pre step.begin() called and step.film_start holds the films of this step's start.
 /// \post the owned ends of the touched pairs hold their offers; owned films debited / credited.

@@ -2,10 +2,12 @@
 // al. 2013): f = f_max / (1 + 1.05 S' + 2.5 S'^2), S' = S sqrt(R / V), f_max = 2 pi R sigma
 // cos(theta), R = 2 r_i r_j / (r_i + r_j); rupture at S_c = (1 + theta/2) V^(1/3).
 #include "physics/liquid_bridge.hpp"
+#include "physics/liquid_migration.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 using namespace wetdem::physics;
 using wetdem::k_pi;
@@ -69,4 +71,38 @@ TEST_CASE("The rupture test without a cube root agrees with S > S_c on both side
             CHECK_FALSE(bridge_ruptures(p, volume, -1e-6));  // touching never ruptures
         }
     }
+}
+
+TEST_CASE("A capped bridge never leaves an end a negative share", "[physics][liquid]")
+{
+    // Bridges at V_max (one end holding nothing in a third of them) that receive liquid and are
+    // capped again: without the bound on each end's excess, rounding leaves about half of the
+    // empty ends an ulp below zero (the audit then stops the run).
+    std::mt19937_64 random(20261218);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int capped = 0, naive_negative = 0;
+    for (int t = 0; t < 100000; ++t) {
+        const double v_max = 0.6 * std::pow(1.25e-3, 3) * (0.5 + unit(random));
+        double before_first = v_max * unit(random), before_second = v_max - before_first;
+        if (unit(random) < 0.3) before_first = v_max, before_second = 0.0;
+        const double added_first = 1e-2 * v_max * unit(random);
+        const double added_second = (unit(random) < 0.5 ? 1e-2 : 1e-9) * v_max * unit(random);
+        const double first = before_first + added_first, second = before_second + added_second;
+        const BridgeExcess e = split_bridge_excess(first, second, added_first, added_second, v_max);
+        if (!(first + second > v_max)) {
+            REQUIRE((e.first == 0.0 && e.second == 0.0));
+            continue;
+        }
+        ++capped;
+        REQUIRE(e.first >= 0.0);
+        REQUIRE(e.second >= 0.0);
+        REQUIRE(first - e.first >= 0.0);
+        REQUIRE(second - e.second >= 0.0);
+        // what the films take back is what leaves the bridge, within an ulp of V_max of the excess
+        REQUIRE(std::abs((e.first + e.second) - (first + second - v_max)) <= 4e-16 * v_max);
+        const double naive_first = (first + second - v_max) * (added_first / (added_first + added_second));
+        naive_negative += second - ((first + second - v_max) - naive_first) < 0.0 || first - naive_first < 0.0;
+    }
+    CHECK(capped > 90000);
+    CHECK(naive_negative > 1000);  // the case the bound is for does occur in this sample
 }
