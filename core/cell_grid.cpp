@@ -19,19 +19,14 @@ std::string short_text(double x)
 
 }  // namespace
 
-std::string CellGrid::problem(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic)
+std::string CellGrid::problem(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> /*periodic: a period may hold 1 cell*/)
 {
     if (!(min_cell_size > 0.0 && std::isfinite(min_cell_size))) return "the cell size must be a positive finite number";
-    const char axis[3] = {'x', 'y', 'z'};
     double cells = 1.0;
     for (int k = 0; k < 3; ++k) {
         const double length = hi[k] - lo[k];
         if (!(length > 0.0 && std::isfinite(length))) return "hi must exceed lo by a finite length in every direction";
-        const double n = std::max(1.0, std::floor(length / min_cell_size));
-        if (periodic[static_cast<std::size_t>(k)] && n < 3.0)
-            return std::string("the periodic direction ") + axis[k] + " is " + short_text(length) +
-                   " m long, less than 3 interaction ranges (3 x " + short_text(min_cell_size) + " m)";
-        cells *= n;
+        cells *= std::max(1.0, std::floor(length / min_cell_size));
     }
     if (cells > k_max_cells)
         return short_text(cells) + " cells of " + short_text(min_cell_size) + " m, more than " +

@@ -6,6 +6,13 @@
 // Periodic directions wrap: positions are kept in [lo, hi) and pair displacements use the
 // minimum image, computed from the two raw positions so that every rank gets the same bits.
 // Non-periodic directions clamp: a point outside the box falls in the nearest boundary cell.
+//
+// A periodic direction may be shorter than 3 cells: with 2 cells the 3x3x3 block holds both
+// (each once), with 1 cell (a period shorter than 2 cell sizes, the cell then as long as the
+// period) the block spans the whole period, so the search still finds every pair, through its
+// minimum image. That image is the only one within reach only while the period is at least
+// twice the reach; callers that allow shorter periods check what they need (drivers/scenario:
+// a period of at least 4 largest radii, so that two beads touch through one image only).
 #include "core/vec3.hpp"
 
 #include <array>
@@ -17,8 +24,9 @@ namespace wetdem {
 class CellGrid {
 public:
     CellGrid() = default;
-    /// Cells of edge >= min_cell_size covering [lo, hi). \pre hi > lo; periodic directions
-    /// need at least 3 cells (throws std::invalid_argument otherwise).
+    /// Cells of edge >= min_cell_size covering [lo, hi); a direction shorter than min_cell_size
+    /// has one cell, as long as the direction. \pre hi > lo (throws std::invalid_argument
+    /// otherwise, as for the other problems of problem()).
     CellGrid(const Vec3& lo, const Vec3& hi, double min_cell_size, std::array<bool, 3> periodic);
 
     /// At most this many cells (their per-cell arrays stay well below a GB; a larger grid means a

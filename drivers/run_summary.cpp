@@ -71,6 +71,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"rpm", drum ? spec.drum.rpm : 0.0},
         {"drum_radius", drum ? spec.drum.radius : 0.0},
         {"drum_width", drum ? spec.drum.width : 0.0},
+        {"drum_periodic_axis", drum && spec.drum.periodic_axis},
         {"particle_radius", r},
         {"froude", drum && g > 0.0 ? physics::froude_number(omega, spec.drum.radius, g) : 0.0},
         {"bond", wet && g > 0.0 ? physics::bond_number(sigma_cos_theta, r, spec.particle.density, g) : 0.0},

@@ -30,6 +30,14 @@ std::int64_t particle_count(const io::SimulationSpec& spec, const RadiusDistribu
     return std::llround(solid * spec.init.packing_fraction / radii.mean_volume());
 }
 
+/// Sites spaced s along [lo, hi), `pad` from each end: how many, and the first one. A periodic
+/// direction takes pad = s/2, so that the seam leaves one spacing between the last site and the
+/// first one's image (n = floor(L / s) sites).
+std::pair<int, double> sites_along(double lo, double hi, double s, double pad)
+{
+    return {std::max(0, static_cast<int>(std::floor((hi - lo - 2.0 * pad) / s + 1e-9)) + 1), lo + pad};
+}
+
 /// Lattice sites inside the container for beads of radius up to r (the largest radius of the
 /// distribution), spaced 2 r + gap, sorted bottom-up (then x, then y).
 std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec, double r)
@@ -39,23 +47,27 @@ std::vector<Vec3> lattice_sites(const io::SimulationSpec& spec, double r)
     std::vector<std::tuple<double, double, double>> sites;  // (z, x, y)
     if (spec.scenario == io::Scenario::Drum) {
         const double R = spec.drum.radius, half_w = 0.5 * spec.drum.width;
-        const int ny = static_cast<int>(std::floor((half_w - r - margin) / s));
+        std::vector<double> ys;  // end plates: layers symmetric about y = 0; periodic: s/2 from the seam
+        if (spec.drum.periodic_axis) {
+            const auto [n, first] = sites_along(-half_w, half_w, s, 0.5 * s);
+            for (int iy = 0; iy < n; ++iy) ys.push_back(first + iy * s);
+        } else {
+            const int ny = static_cast<int>(std::floor((half_w - r - margin) / s));
+            for (int iy = -ny; iy <= ny; ++iy) ys.push_back(iy * s);
+        }
         const int nx = static_cast<int>(R / s) + 1;
         for (int iz = -nx; iz <= nx; ++iz)
             for (int ix = -nx; ix <= nx; ++ix) {
                 const double x = ix * s, z = iz * s;
                 if (std::hypot(x, z) >= R - r - margin) continue;
-                for (int iy = -ny; iy <= ny; ++iy) sites.emplace_back(z, x, iy * s);
+                for (const double y : ys) sites.emplace_back(z, x, y);
             }
     } else {
         const Vec3 lo = spec.box.lo, hi = spec.box.hi;
         std::array<int, 3> n{};
         std::array<double, 3> first{};
-        for (int k = 0; k < 3; ++k) {
-            const double pad = spec.box.periodic[k] ? 0.5 * s : r + margin;
-            n[k] = std::max(0, static_cast<int>(std::floor((hi[k] - lo[k] - 2.0 * pad) / s + 1e-9)) + 1);
-            first[k] = lo[k] + pad;
-        }
+        for (int k = 0; k < 3; ++k)
+            std::tie(n[k], first[k]) = sites_along(lo[k], hi[k], s, spec.box.periodic[k] ? 0.5 * s : r + margin);
         for (int iz = 0; iz < n[2]; ++iz)
             for (int ix = 0; ix < n[0]; ++ix)
                 for (int iy = 0; iy < n[1]; ++iy)
@@ -74,8 +86,10 @@ void check_inside(const io::SimulationSpec& spec, const io::ParticleRecord& p)
     const double tol = k_max_initial_wall_overlap * p.radius;
     bool outside = false;
     if (spec.scenario == io::Scenario::Drum) {
+        const double half_w = 0.5 * spec.drum.width;
         outside = std::hypot(p.x.x(), p.x.z()) + p.radius > spec.drum.radius + tol ||
-                  std::abs(p.x.y()) + p.radius > 0.5 * spec.drum.width + tol;
+                  (spec.drum.periodic_axis ? p.x.y() < -half_w || p.x.y() >= half_w
+                                           : std::abs(p.x.y()) + p.radius > half_w + tol);
     } else {
         for (int k = 0; k < 3; ++k) {
             const double pad = spec.box.periodic[k] ? 0.0 : p.radius - tol;
@@ -87,6 +101,8 @@ void check_inside(const io::SimulationSpec& spec, const io::ParticleRecord& p)
         msg.precision(6);
         msg << "particle " << p.id << " at (" << p.x.x() << ", " << p.x.y() << ", " << p.x.z() << ") m with radius "
             << p.radius << " m lies outside the walls";
+        if (spec.scenario == io::Scenario::Drum && spec.drum.periodic_axis)
+            msg << " or the period [-drum.width/2, drum.width/2) of the periodic axis";
         throw io::CaseError(msg.str());
     }
 }
@@ -98,7 +114,7 @@ void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::Partic
     const std::size_t n = particles.size();
     if (n < 2) return;
     const Domain domain = make_domain(spec);
-    const CellGrid grid = make_grid(spec, domain, 2.0 * max_radius(particles));
+    const CellGrid grid = make_grid(spec, domain, 2.0 * max_radius(particles), max_radius(particles));
     std::vector<Vec3> x(n);
     std::vector<int> cell(n);
     std::vector<std::size_t> start(static_cast<std::size_t>(grid.num_cells()) + 1, 0), items(n);
@@ -149,23 +165,42 @@ Domain make_domain(const io::SimulationSpec& spec)
 {
     if (spec.scenario == io::Scenario::Box) return {spec.box.lo, spec.box.hi, spec.box.periodic};
     const double pad = io::radius_distribution(spec).max_radius();
-    const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + pad, spec.drum.radius + pad);
-    return {-half, half, {{false, false, false}}};
+    const bool periodic = spec.drum.periodic_axis;  // exactly one period along y, no padding
+    const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + (periodic ? 0.0 : pad), spec.drum.radius + pad);
+    return {-half, half, {{false, periodic, false}}};
 }
 
-CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size)
+CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size, double largest_radius)
 {
+    const bool box = spec.scenario == io::Scenario::Box;
+    const std::string keys = box ? "box (box.lo, box.hi, box.periodic)" : "drum (drum.radius, drum.width)";
     const std::string problem = CellGrid::problem(domain.lo, domain.hi, cell_size, domain.periodic);
     if (!problem.empty())
-        throw io::CaseError(std::string("the ") + (spec.scenario == io::Scenario::Box ? "box (box.lo, box.hi, box.periodic)" : "drum (drum.radius, drum.width)") +
-                            " cannot be cut into the cells of the neighbour search (the particle radii, neighbor.skin and the "
-                            "bridge reach decide their size): " + problem);
+        throw io::CaseError("the " + keys + " cannot be cut into the cells of the neighbour search (the particle radii, "
+                            "neighbor.skin and the bridge reach decide their size): " + problem);
+    // Pairs use the minimum image only: two beads must not touch through two images at once (nor a
+    // bead its own image), so the period is at least 2 (r_i + r_j) <= 4 r_max.
+    const char axis[3] = {'x', 'y', 'z'};
+    for (int k = 0; k < 3; ++k) {
+        const double period = domain.hi[k] - domain.lo[k];
+        if (!domain.periodic[static_cast<std::size_t>(k)] || period >= 4.0 * largest_radius) continue;
+        std::ostringstream msg;
+        msg.precision(4);
+        if (box)
+            msg << "the box (box.lo, box.hi, box.periodic) is " << period << " m long along its periodic direction " << axis[k];
+        else
+            msg << "drum.width = " << period << " m, the period of drum.periodic_axis = true, is too short";
+        msg << ": a period must be at least 4 x the largest particle radius (4 x " << largest_radius
+            << " m = " << 4.0 * largest_radius << " m), or two beads could touch through two periodic images";
+        throw io::CaseError(msg.str());
+    }
     return CellGrid(domain.lo, domain.hi, cell_size, domain.periodic);
 }
 
 std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec)
 {
-    if (spec.scenario == io::Scenario::Drum) return physics::make_drum_walls(spec.drum.radius, spec.drum.width);
+    if (spec.scenario == io::Scenario::Drum)
+        return physics::make_drum_walls(spec.drum.radius, spec.drum.width, !spec.drum.periodic_axis);
     return physics::make_box_walls(spec.box.lo, spec.box.hi, spec.box.periodic, spec.box.wall_velocity);
 }
 

@@ -16,15 +16,20 @@ struct Domain {
 };
 
 /// Bounding box of the drum (padded by the largest radius of the case's radius distribution,
-/// io/size_distribution.hpp) or the box.
+/// io/size_distribution.hpp) or the box. An axially periodic drum (drum.periodic_axis) is
+/// periodic in y over exactly [-width/2, width/2).
 [[nodiscard]] Domain make_domain(const io::SimulationSpec& spec);
 
-/// The cell grid of `domain` with cells of edge >= cell_size; a grid that cannot be built (a
-/// periodic box too short, a domain of more than CellGrid::k_max_cells cells) is a CaseError
-/// naming the keys that decide it.
-[[nodiscard]] CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size);
+/// The cell grid of `domain` with cells of edge >= cell_size. A grid that cannot be built (a
+/// domain of more than CellGrid::k_max_cells cells), or a periodic direction shorter than
+/// 4 x largest_radius (pairs take the minimum image only, so two beads must not touch through
+/// two images), is a CaseError naming the keys that decide it. A period may be shorter than
+/// 3 cells (core/cell_grid.hpp).
+[[nodiscard]] CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double cell_size,
+                                 double largest_radius);
 
-/// Drum: shell, end plate y-, end plate y+. Box: plane walls of the non-periodic directions.
+/// Drum: shell, end plate y-, end plate y+ (the shell only with drum.periodic_axis). Box: plane
+/// walls of the non-periodic directions.
 [[nodiscard]] std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec);
 
 /// Largest overlap of two initial particles, as a fraction of the smaller radius, that
@@ -42,7 +47,9 @@ inline constexpr double k_max_initial_overlap = 0.05;
 /// order of height; radii, jitter and velocities keyed by (init.seed, id)), or the CSV file of
 /// the case. The lattice spacing is 2 r_max + init.lattice_gap, r_max the largest radius the
 /// radius distribution can give; N is init.count, or fill x V_container x packing / E[V] with
-/// E[V] the distribution's mean bead volume.
+/// E[V] the distribution's mean bead volume. Along a periodic direction (box.periodic, the axis
+/// of drum.periodic_axis) the sites start half a spacing into the period, floor(L / s) of them,
+/// and every particle (CSV ones too) must lie inside the period [lo, hi).
 /// \throws io::CaseError when the lattice cannot hold the particles, a particle lies outside
 ///         the walls (naming its id), or two particles overlap by more than
 ///         k_max_initial_overlap of the smaller radius (naming both ids and the overlap).

@@ -74,7 +74,7 @@ void Simulation::set_up_grid(double r_max)
     const double bridge_reach =
         liquid_ ? physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)))
                 : 0.0;
-    grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach);
+    grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach, r_max);
 }
 
 double Simulation::max_displacement_squared()

@@ -223,7 +223,10 @@ std::vector<KeyEntry> build_key_table()
         number_key("drum.radius", k_positive, member(&S::drum, &DrumSpec::radius),
                    {"m", "drum radius R; the axis is y, through the origin"}),
         number_key("drum.width", k_positive, member(&S::drum, &DrumSpec::width),
-                   {"m", "drum width; end plates at y = ±width/2"}),
+                   {"m", "drum width; end plates at y = ±width/2, or the period along y with `periodic_axis`"}),
+        bool_key("drum.periodic_axis", member(&S::drum, &DrumSpec::periodic_axis),
+                 {"", "no end plates: periodic along the axis, particles and bridges wrap across y = ±width/2; "
+                      "needs width ≥ 4 × the largest radius (see \"Axially periodic drum\")"}),
         number_key("drum.rpm", k_any, member(&S::drum, &DrumSpec::rpm), {"rev/min", "rotation speed after settling"}),
         number_key("drum.settle_time", k_non_negative, member(&S::drum, &DrumSpec::settle_time),
                    {"s", "time at rest before the drum turns"}),

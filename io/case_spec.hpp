@@ -72,7 +72,9 @@ struct InitSpec {
 
 struct DrumSpec {             // [drum]: axis along y through the origin, end plates at y = +-width/2
     double radius = 0.0605;   ///< R, m              (`drum.radius`)
-    double width = 0.022;     ///< w, m              (`drum.width`)
+    double width = 0.022;     ///< w, m; the period along y when periodic_axis (`drum.width`)
+    /// no end plates: particles and bridges wrap across y = +-width/2 (`drum.periodic_axis`)
+    bool periodic_axis = false;
     double rpm = 25.0;        ///< rotation speed after settling, rev/min (`drum.rpm`)
     double settle_time = 0.125; ///< time at rest before the drum starts to turn, s (`drum.settle_time`)
 };

@@ -19,7 +19,7 @@ public:
     {
         try {
             grid_ = CellGrid(domain.lo(), domain.hi(), max_reach, domain.periodic());
-        } catch (const std::invalid_argument&) {  // a periodic box shorter than 3 reaches
+        } catch (const std::invalid_argument&) {  // no grid of cells of this reach (not a positive finite number)
             brute_force_ = true;
             return;
         }

@@ -27,7 +27,7 @@ Wall make_plane_wall(const Vec3& point, const Vec3& normal, const Vec3& velocity
     return w;
 }
 
-std::vector<Wall> make_drum_walls(double radius, double width)
+std::vector<Wall> make_drum_walls(double radius, double width, bool end_plates)
 {
     if (!(radius > 0.0) || !(width > 0.0))
         throw std::invalid_argument("make_drum_walls: radius " + std::to_string(radius) + " and width " +
@@ -37,6 +37,7 @@ std::vector<Wall> make_drum_walls(double radius, double width)
     shell.shape = WallShape::cylinder_inside;
     shell.radius = radius;
     walls.push_back(shell);
+    if (!end_plates) return walls;
     walls.push_back(make_plane_wall(Vec3(0.0, -0.5 * width, 0.0), Vec3::UnitY()));
     walls.push_back(make_plane_wall(Vec3(0.0, 0.5 * width, 0.0), -Vec3::UnitY()));
     return walls;

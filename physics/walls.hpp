@@ -91,10 +91,11 @@ struct WallContact {
 /// Throws std::invalid_argument if normal is zero or velocity has a component along it.
 [[nodiscard]] Wall make_plane_wall(const Vec3& point, const Vec3& normal, const Vec3& velocity = Vec3::Zero());
 
-/// The drum: shell of radius R about the y axis (particles inside), then the end plates at
-/// y = -width/2 (normal +y) and y = +width/2 (normal -y), all at rest (see set_rotation).
+/// The drum: shell of radius R about the y axis (particles inside), then, with end_plates, the
+/// end plates at y = -width/2 (normal +y) and y = +width/2 (normal -y), all at rest (see
+/// set_rotation). An axially periodic drum (drivers/scenario.hpp) has the shell only.
 /// Throws std::invalid_argument unless R > 0 and width > 0.
-[[nodiscard]] std::vector<Wall> make_drum_walls(double radius, double width);
+[[nodiscard]] std::vector<Wall> make_drum_walls(double radius, double width, bool end_plates = true);
 
 /// Planes bounding the box [lo, hi] in its non-periodic directions, in the order xlo xhi ylo yhi
 /// zlo zhi (skipping periodic directions); velocities[k] is the velocity of face k in that full

@@ -88,6 +88,28 @@ foreach(_np 2 3)
                        FIXTURES_REQUIRED invariance_drum_poly_wet PROCESSORS ${_np})
   list(APPEND _cli_tests invariance_drum_poly_wet_np${_np})
 endforeach()
+# The axially periodic wet drum of MercuryDPM's RotatingDrumWet demo (issue #16 item 4,
+# drivers/cases/drum_periodic_wet.toml: 319 beads, no end plates, particles and bridges wrap
+# across y = +-width/2): 1 s (14 000 steps; settling, bridges at every contact, the first half
+# second of rotation) on 1, 2 and 3 ranks and on 3 with a forced re-balance half way.
+set(_out ${CMAKE_BINARY_DIR}/invariance/drum_periodic_wet)
+set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
+         --case ${PROJECT_SOURCE_DIR}/drivers/cases/drum_periodic_wet.toml --max-liquid-drift 1e-12)
+set(_time -- --end-time 1.0 --set output.snapshot_interval=0)
+add_test(NAME invariance_drum_periodic_wet_np1 COMMAND ${_run} --np 1 --out ${_out}/np1 ${_time})
+set_tests_properties(invariance_drum_periodic_wet_np1 PROPERTIES FIXTURES_SETUP invariance_drum_periodic_wet PROCESSORS 1)
+list(APPEND _cli_tests invariance_drum_periodic_wet_np1)
+foreach(_np 2 3)
+  add_test(NAME invariance_drum_periodic_wet_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1 ${_time})
+  set_tests_properties(invariance_drum_periodic_wet_np${_np} PROPERTIES
+                       FIXTURES_REQUIRED invariance_drum_periodic_wet PROCESSORS ${_np})
+  list(APPEND _cli_tests invariance_drum_periodic_wet_np${_np})
+endforeach()
+add_test(NAME invariance_drum_periodic_wet_np3_rebalance
+         COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 ${_time} --set parallel.force_rebalance_step=7000)
+set_tests_properties(invariance_drum_periodic_wet_np3_rebalance PROPERTIES
+                     FIXTURES_REQUIRED invariance_drum_periodic_wet PROCESSORS 3)
+list(APPEND _cli_tests invariance_drum_periodic_wet_np3_rebalance)
 set_tests_properties(${_cli_tests} PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 600)
 
 # Command-line errors: a non-zero exit code and exactly one "wetdem: error: ..." line on stderr
@@ -131,6 +153,13 @@ _cli_error_test(radius_key_of_other_law "'init.radius_std' is given"
 _cli_error_test(radius_distribution_with_csv "'init.radius_distribution'"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/radius_distribution_with_csv
                 --set init.radius_distribution=uniform)
+# the axially periodic drum (issue #16 item 4), on its case
+set(_cli_periodic_case ${PROJECT_SOURCE_DIR}/drivers/cases/drum_periodic_wet.toml)
+_cli_error_test(periodic_axis_type "'drum.periodic_axis' must be true or false"
+                ${_cli_wetdem2} ${_cli_periodic_case} --out ${_cli_error_out}/periodic_axis_type --set drum.periodic_axis=1)
+_cli_error_test(periodic_axis_too_narrow "drum.width = 0.0099 m, the period of drum.periodic_axis = true, is too short"
+                ${_cli_wetdem2} ${_cli_periodic_case} --out ${_cli_error_out}/periodic_axis_too_narrow
+                --set drum.width=0.0099 --set init.count=100)
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================
@@ -168,6 +197,16 @@ add_test(NAME io4_restart_exact_poly_np2_to_np3
                  --np 2 --np-restart 3 --max-liquid-drift 1e-12 --out ${_io4_out}/exact_poly_2_3)
 set_tests_properties(io4_restart_exact_poly_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
 list(APPEND _io4_tests io4_restart_exact_poly_np2_to_np3)
+
+# The same across the seam of the axially periodic wet drum (issue #16 item 4): 4000 + 4000
+# steps of drivers/cases/drum_periodic_wet.toml (beads falling and crossing y = +-width/2,
+# bridges forming across it), 2 -> 3 ranks.
+add_test(NAME io4_restart_exact_periodic_np2_to_np3
+         COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${PROJECT_SOURCE_DIR}/drivers/cases/drum_periodic_wet.toml
+                 --steps 8000 --dt 7.142857142857143e-5 --np 2 --np-restart 3 --max-liquid-drift 1e-12
+                 --out ${_io4_out}/exact_periodic_2_3 -- --set output.snapshot_interval=0.1)
+set_tests_properties(io4_restart_exact_periodic_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
+list(APPEND _io4_tests io4_restart_exact_periodic_np2_to_np3)
 
 # A signal to mpiexec mid-run leaves a checkpoint from which the run finishes.
 foreach(_sig TERM USR1)
@@ -253,7 +292,7 @@ function(_edges_error_test name np expected)
   set(_edges_tests ${_edges_tests} edges_error_${name}_np${np} PARENT_SCOPE)
 endfunction()
 foreach(_np 1 3)
-  foreach(_set liquid.beta=0.3 particle.radius=1e-3 time.dt=2e-6 drum.radius=0.05 wall.friction=0.5)
+  foreach(_set liquid.beta=0.3 particle.radius=1e-3 time.dt=2e-6 drum.radius=0.05 wall.friction=0.5 drum.periodic_axis=true)
     string(REGEX REPLACE "=.*" "" _key ${_set})
     _edges_error_test(restart_${_key} ${_np} "--set ${_key} cannot change at a restart"
                       --restart ${_io4_out}/bad/good.h5 --out ${_edges_out}/refused --set ${_set})

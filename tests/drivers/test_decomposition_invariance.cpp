@@ -7,23 +7,9 @@
 #include <catch2/catch.hpp>
 
 using namespace wetdem;
-using testing::RunState;
+using testing::compare_with_one_rank;
 
 namespace {
-
-/// Runs spec on rank 0 alone and on the whole world; returns (particle diff, contact diff,
-/// contacts) as seen on rank 0, broadcast so every rank checks the same values.
-std::array<long, 3> compare_with_one_rank(const io::SimulationSpec& spec, long steps, long rebalance_at = -1)
-{
-    const int rank = parallel::rank(MPI_COMM_WORLD);
-    RunState reference;
-    if (rank == 0) reference = testing::run_and_gather(spec, MPI_COMM_SELF, steps);
-    const RunState parallel_run = testing::run_and_gather(spec, MPI_COMM_WORLD, steps, rebalance_at);
-    const auto diff = testing::differences_on_root(reference, parallel_run, MPI_COMM_WORLD);
-    std::vector<long> contacts{static_cast<long>(parallel_run.contacts.size())};  // filled on rank 0
-    parallel::broadcast(contacts, 0, MPI_COMM_WORLD);
-    return {diff.particle, diff.contact, contacts[0]};
-}
 
 io::SimulationSpec settling_box(std::array<bool, 3> periodic)
 {

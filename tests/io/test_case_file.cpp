@@ -306,6 +306,8 @@ TEST_CASE("Every refusal is one line that names the key", "[io]")
         {"[contact]\nmodel = \"linear\"\n", "needs 'particle.stiffness' > 0 or 'particle.collision_time' > 0"},
         {"[contact]\nmodel = \"linear\"\n[particle]\nstiffness = 1e4\ncollision_time = 1e-4\n", "takes one of 'particle.stiffness' and 'particle.collision_time', not both"},
         {"[liquid]\nenabled = 1\n", "'liquid.enabled' must be true or false"},
+        {"[drum]\nperiodic_axis = \"yes\"\n", "'drum.periodic_axis' must be true or false"},
+        {"[drum]\nperiodic_axis = [true]\n", "'drum.periodic_axis' must be true or false"},
         {"[liquid]\ncontact_angle = 90\n", "'liquid.contact_angle' must be in [0, 90)"},
         {"[liquid]\ndistribution_coefficient = 1.5\n", "'liquid.distribution_coefficient' must be in [0, 1]"},
         {"[liquid]\nbeta = 0\n", "'liquid.beta' must be > 0"},
@@ -347,8 +349,10 @@ TEST_CASE("--set overrides values of the file and is validated like them", "[io]
     const test::TempDir dir;
     const std::string path = dir.write("case.toml", "[drum]\nrpm = 30\n");
     const SimulationSpec s = load_case(path, {"drum.rpm=45", "box.periodic=[true,false,false]", "contact.model=\"linear\"",
-                                              "particle.stiffness=1e4", "init.seed=99"});
+                                              "particle.stiffness=1e4", "init.seed=99", "drum.periodic_axis=true"});
     CHECK(s.drum.rpm == 45.0);
+    CHECK(s.drum.periodic_axis);
+    CHECK_FALSE(load_case(path, {}).drum.periodic_axis);  // the default: end plates
     CHECK(s.box.periodic == std::array<bool, 3>{{true, false, false}});
     CHECK(s.contact_model == ContactModel::LinearSpringDashpot);
     CHECK(s.particle.material.stiffness == 1e4);

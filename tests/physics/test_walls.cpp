@@ -43,6 +43,11 @@ TEST_CASE("The drum shell contact points inwards, uses R* = r R / (R - r) and mo
     CHECK(walls[1].point.y() == -0.5 * k_drum_width);
     CHECK(walls[2].normal == -Vec3::UnitY());
     CHECK(walls[2].point.y() == 0.5 * k_drum_width);
+    // an axially periodic drum: the same shell, no end plates
+    const std::vector<Wall> shell_only = make_drum_walls(k_drum_radius, k_drum_width, /*end_plates=*/false);
+    REQUIRE(shell_only.size() == 1);
+    CHECK(shell_only[0].shape == WallShape::cylinder_inside);
+    CHECK(shell_only[0].radius == k_drum_radius);
     const Vec3 omega(0.0, 2.0, 0.0);
     set_rotation(walls, omega);
 

@@ -119,6 +119,17 @@ RunState run_and_gather(const io::SimulationSpec& spec, MPI_Comm comm, long step
     return gather_state(sim);
 }
 
+OneRankComparison compare_with_one_rank(const io::SimulationSpec& spec, long steps, long rebalance_at)
+{
+    RunState reference;
+    if (parallel::rank(MPI_COMM_WORLD) == 0) reference = run_and_gather(spec, MPI_COMM_SELF, steps);
+    const RunState parallel_run = run_and_gather(spec, MPI_COMM_WORLD, steps, rebalance_at);
+    const Differences diff = differences_on_root(reference, parallel_run, MPI_COMM_WORLD);
+    std::vector<long> contacts{static_cast<long>(parallel_run.contacts.size())};  // filled on rank 0
+    parallel::broadcast(contacts, 0, MPI_COMM_WORLD);
+    return {diff.particle, diff.contact, contacts[0]};
+}
+
 io::SimulationSpec glass_box_spec(long n_target, Vec3 box_size, std::array<bool, 3> periodic)
 {
     io::SimulationSpec spec;

@@ -44,6 +44,14 @@ Differences differences_on_root(const RunState& a, const RunState& b, MPI_Comm c
 /// Runs `steps` steps on `comm` and returns the gathered state (tests of decomposition invariance).
 RunState run_and_gather(const io::SimulationSpec& spec, MPI_Comm comm, long steps, long rebalance_at_step = -1);
 
+/// `spec` run for `steps` steps on rank 0 alone and on the whole world (re-balanced at step
+/// rebalance_at when >= 0): the first differing particle and contact (-1 = none) and the live
+/// contacts compared, as seen on rank 0 and broadcast so every rank checks the same values.
+struct OneRankComparison {
+    long particle = -1, contact = -1, contacts = 0;
+};
+OneRankComparison compare_with_one_rank(const io::SimulationSpec& spec, long steps, long rebalance_at = -1);
+
 /// A closed (or partly periodic) box of glass beads of the paper's material on a lattice:
 /// n_target particles, lattice filled bottom-up.
 io::SimulationSpec glass_box_spec(long n_target, Vec3 box_size, std::array<bool, 3> periodic);
