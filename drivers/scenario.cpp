@@ -179,7 +179,8 @@ CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double 
         throw io::CaseError("the " + keys + " cannot be cut into the cells of the neighbour search (the particle radii, "
                             "neighbor.skin and the bridge reach decide their size): " + problem);
     // Pairs use the minimum image only: two beads must not touch through two images at once (nor a
-    // bead its own image), so the period is at least 2 (r_i + r_j) <= 4 r_max.
+    // bead its own image). The second image of a pair lies at least half a period away, so a period
+    // of 2 (r_i + r_j) for every pair, 4 r_max, is enough.
     const char axis[3] = {'x', 'y', 'z'};
     for (int k = 0; k < 3; ++k) {
         const double period = domain.hi[k] - domain.lo[k];
@@ -187,7 +188,7 @@ CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double 
         std::ostringstream msg;
         msg.precision(4);
         if (box)
-            msg << "the box (box.lo, box.hi, box.periodic) is " << period << " m long along its periodic direction " << axis[k];
+            msg << "the " << keys << " is " << period << " m long along its periodic direction " << axis[k];
         else
             msg << "drum.width = " << period << " m, the period of drum.periodic_axis = true, is too short";
         msg << ": a period must be at least 4 x the largest particle radius (4 x " << largest_radius

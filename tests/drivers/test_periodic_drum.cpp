@@ -1,9 +1,10 @@
 // The axially periodic drum (issue #16 item 4, drum.periodic_axis = true): no end plates, the
 // domain periodic in y over exactly [-width/2, width/2), lattice sites and CSV beads inside that
-// period, a period shorter than 4 largest radii refused; a liquid bridge across the seam pulls
-// with the Willett force of the minimum-image separation (and behaves as the same pair away from
-// the seam); the MercuryDPM demo set-up (drivers/cases/drum_periodic_wet.toml) conserves its
-// liquid and its beads while they cross the seam, and ends bit-identical on any number of ranks.
+// period; a period may hold fewer than 3 cells (a box's period of 2 cells runs) but not less than
+// 4 largest radii; a liquid bridge across the seam pulls with the Willett force of the
+// minimum-image separation (and behaves bit for bit as the same pair away from the seam); the
+// MercuryDPM demo set-up (drivers/cases/drum_periodic_wet.toml) conserves its liquid and its
+// beads while they cross the seam, and ends bit-identical on any number of ranks.
 #include "drivers/measures.hpp"
 #include "drivers/scenario.hpp"
 #include "drivers/simulation.hpp"
@@ -135,6 +136,22 @@ TEST_CASE("A period shorter than 4 largest radii, and a CSV bead outside the per
     // with end plates the first bead, 1.15 mm into the plate, is the one refused
     spec.drum.periodic_axis = false;
     CHECK_THROWS_WITH(drivers::make_initial_particles(spec), Contains("particle 1 ") && !Contains("period"));
+}
+
+TEST_CASE("A periodic direction may hold fewer than 3 cells, but not less than 4 largest radii", "[drivers]")
+{
+    // a box periodic in x over 6 mm: 2 cells of 2 r + skin = 3 mm (3 were required before), and
+    // 4 r = 5 mm fits
+    auto spec = testing::glass_box_spec(20, Vec3(0.006, 0.02, 0.02), {true, false, false});
+    drivers::Simulation sim(spec, MPI_COMM_SELF);
+    CHECK(sim.grid().dims()[0] == 2);
+    for (int k = 0; k < 200; ++k) sim.advance();
+    CHECK_FALSE(sim.audit().has_value());
+    CHECK(sim.current_census().count == 20);
+    spec.box.hi.x() = 0.0049;
+    CHECK_THROWS_WITH(drivers::Simulation(spec, MPI_COMM_SELF),
+                      Contains("the box (box.lo, box.hi, box.periodic) is 0.0049 m long along its periodic direction x") &&
+                          Contains("4 x the largest particle radius"));
 }
 
 TEST_CASE("A bridge across the periodic seam pulls with the Willett force of the minimum-image separation",
