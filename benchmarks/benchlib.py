@@ -10,11 +10,16 @@
     benchlib.py detail JSON              -> "key=value ..." of a wetdem run (contacts, imbalance,
                                             halo bytes, and for a wet run bridges and liquid drift;
                                             audit=S%/N: the audits' share of the run at every N steps)
+    benchlib.py rss FILE                 -> "max sum" (KiB) of the ranks' peak resident set sizes
+                                            that /usr/bin/time -a -f %M wrote to FILE
+    benchlib.py history-add TSV HISTORY  -> append TSV's headline figures (ratios to LAMMPS, wet/dry
+                                            cost, 1 -> 2 ranks, peak memory) to HISTORY
     benchlib.py merge MAIN.tsv NEW.tsv [--drop CODE]...
                                          -> replace MAIN's rows of the codes in NEW (and of every
                                             --drop CODE) by NEW's rows
-    benchlib.py report TSV OUT.md [--title T] [--meta KEY=VALUE]...
-                                         -> print the table, write the Markdown report; a
+    benchlib.py report TSV OUT.md [--title T] [--meta KEY=VALUE]... [--history HISTORY]
+                                         -> print the table, write the Markdown report (with
+                                            the peak memory and HISTORY's table); a
                                             section of OUT.md between SECTION_BEGIN and
                                             SECTION_END (benchmarks/scaling's) is kept
 """
@@ -32,7 +37,13 @@ import sys
 
 LOOP = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 COLUMNS = ["code", "ranks", "rep", "steps", "particles", "loop_s", "ps_per_s",
-           "date_utc", "load1", "start_state", "version", "command", "priority", "detail"]
+           "date_utc", "load1", "start_state", "version", "command", "priority", "detail",
+           "rss_max_kib", "rss_sum_kib"]
+# The headline figures of each full run, one row per run (benchmarks/history.tsv), so that progress
+# and regressions show in RESULTS.md.
+HISTORY_COLUMNS = ["date_utc", "version", "dry_over_lammps_1", "dry_over_lammps_2", "wet_over_lammps_1",
+                   "wet_over_lammps_2", "wet_dry_cost_1", "wet_dry_cost_2", "speedup_1_to_2", "dry_ps_1",
+                   "dry_ps_2", "wet_ps_1", "wet_ps_2", "dry_rss_max_mib_1", "lammps_rss_max_mib_1"]
 CODES = ["wetdem", "wetdem before", "wetdem wet", "wetdem wet before", "LIGGGHTS", "LAMMPS"]
 # benchmarks/scaling writes its section of RESULTS.md between these lines; report keeps it.
 SECTION_BEGIN = "<!-- benchmarks/scaling: begin -->"
@@ -143,6 +154,18 @@ def find_key(obj, keys):
             if found is not None:
                 return found
     return None
+
+
+def cmd_rss(args):
+    """Peak resident set size of the ranks of one run, from the file /usr/bin/time -a -f %M wrote
+    (one line per rank, KiB): prints "max sum" (KiB), or nothing when the file has no number."""
+    try:
+        with open(args.file) as f:
+            values = [int(line) for line in f.read().split() if line.isdigit()]
+    except OSError:
+        values = []
+    if values:
+        print("%d %d" % (max(values), sum(values)))
 
 
 def cmd_summary(args):
@@ -303,6 +326,95 @@ def before_after_lines(stats, ranks):
     return L + [""]
 
 
+def median_of(rows, column):
+    """Median of a numeric column over rows that have it, or None."""
+    v = [float(r[column]) for r in rows if r.get(column)]
+    return statistics.median(v) if v else None
+
+
+def memory_lines(stats, codes, ranks):
+    """Markdown table of the peak resident set size per code and rank count: the median over
+    the windows of the largest rank's peak and of the sum over the ranks, and the sum per
+    particle (fixed part included: it separates from the per-particle part only across sizes)."""
+    L = ["## Peak memory", "",
+         "Resident set size at its peak (`/usr/bin/time -f %M` around each rank), median over the windows:",
+         "the largest rank's, the sum over the ranks, and that sum per particle (the fixed part of a",
+         "process, libraries and MPI buffers, included).", "",
+         "| code | ranks | largest rank (MiB) | all ranks (MiB) | bytes per particle |", "|---|---|---|---|---|"]
+    any_row = False
+    for c in codes:
+        for k in ranks:
+            s = stats.get((c, k))
+            if not s:
+                continue
+            top, total = median_of(s["rows"], "rss_max_kib"), median_of(s["rows"], "rss_sum_kib")
+            if top is None or total is None:
+                continue
+            n = float(s["particles"][0]) if s["particles"] and s["particles"][0] else 0.0
+            per = "%.0f" % (total * 1024.0 / n) if n > 0 else "-"
+            L.append("| %s | %d | %.1f | %.1f | %s |" % (c, k, top / 1024.0, total / 1024.0, per))
+            any_row = True
+    return L + [""] if any_row else []
+
+
+def headline(stats):
+    """The history row of this report's medians (HISTORY_COLUMNS), values as text, "" if unmeasured."""
+    def ps(code, k):
+        s = stats.get((code, k))
+        return s["median"] if s else None
+
+    def ratio(a, b):
+        return "%.3f" % (a / b) if a and b else ""
+
+    def rss(code, k):
+        s = stats.get((code, k))
+        v = median_of(s["rows"], "rss_max_kib") if s else None
+        return "%.1f" % (v / 1024.0) if v else ""
+
+    dry = stats.get(("wetdem", 1)) or stats.get(("wetdem", 2))
+    row = {"date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%MZ"),
+           "version": dry["rows"][0]["version"] if dry else ""}
+    for k in (1, 2):
+        row["dry_over_lammps_%d" % k] = ratio(ps("wetdem", k), ps("LAMMPS", k))
+        row["wet_over_lammps_%d" % k] = ratio(ps("wetdem wet", k), ps("LAMMPS", k))
+        row["wet_dry_cost_%d" % k] = ratio(ps("wetdem", k), ps("wetdem wet", k))
+        row["dry_ps_%d" % k] = fmt(ps("wetdem", k)) if ps("wetdem", k) else ""
+        row["wet_ps_%d" % k] = fmt(ps("wetdem wet", k)) if ps("wetdem wet", k) else ""
+    row["speedup_1_to_2"] = ratio(ps("wetdem", 2), ps("wetdem", 1))
+    row["dry_rss_max_mib_1"] = rss("wetdem", 1)
+    row["lammps_rss_max_mib_1"] = rss("LAMMPS", 1)
+    return row
+
+
+def cmd_history_add(args):
+    """Appends this results table's headline figures to the history file."""
+    stats = summarize(read_tsv(args.tsv))
+    rows = read_tsv(args.history)
+    rows.append(headline(stats))
+    write_tsv(args.history, rows, HISTORY_COLUMNS)
+
+
+def history_lines(path):
+    """Markdown table of the history file (oldest first), or nothing when there is none."""
+    rows = read_tsv(path)
+    if not rows:
+        return []
+    L = ["## History of the headline figures", "",
+         "One row per full `benchmarks/run` (`benchmarks/history.tsv`): wetdem's dry and wet drum over",
+         "LAMMPS's dry drum, the wet/dry cost and the 1 -> 2 rank speed-up, each a ratio of medians",
+         "measured in that one run.", "",
+         "| date (UTC) | version | dry / LAMMPS, 1 rank | 2 ranks | wet / LAMMPS, 1 rank | 2 ranks | wet/dry cost, 1 rank | 2 ranks | 1 -> 2 ranks | peak RSS 1 rank, wetdem / LAMMPS (MiB) |",
+         "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        mem = "%s / %s" % (r.get("dry_rss_max_mib_1") or "-", r.get("lammps_rss_max_mib_1") or "-")
+        L.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % tuple(
+            [r.get("date_utc") or "-", r.get("version") or "-"] +
+            [r.get(c) or "-" for c in ("dry_over_lammps_1", "dry_over_lammps_2", "wet_over_lammps_1",
+                                       "wet_over_lammps_2", "wet_dry_cost_1", "wet_dry_cost_2",
+                                       "speedup_1_to_2")] + [mem]))
+    return L + [""]
+
+
 def cmd_report(args):
     rows = read_tsv(args.tsv)
     meta = dict(kv.split("=", 1) for kv in args.meta)
@@ -438,6 +550,9 @@ def cmd_report(args):
     L.append("For reference, the peers' own steady-flow row (`../shared/peers/RESULTS.md`, t = 1.5 s,")
     L.append("one 20k-step window each): %s." % ref)
     L.append("")
+    L += memory_lines(stats, codes, ranks)
+    if args.history:
+        L += history_lines(args.history)
     L.append("## Every window")
     L.append("")
     L.append("| code | ranks | window | steps | particles | loop (s) | particle-steps/s | load (1 min) | date (UTC) | end of the window |")
@@ -473,12 +588,16 @@ def main():
     p = sub.add_parser("data2csv"); p.add_argument("data"); p.add_argument("csv")
     p.set_defaults(f=cmd_data2csv)
     p = sub.add_parser("summary"); p.add_argument("json"); p.set_defaults(f=cmd_summary)
+    p = sub.add_parser("rss"); p.add_argument("file"); p.set_defaults(f=cmd_rss)
+    p = sub.add_parser("history-add"); p.add_argument("tsv"); p.add_argument("history")
+    p.set_defaults(f=cmd_history_add)
     p = sub.add_parser("detail"); p.add_argument("json"); p.set_defaults(f=cmd_detail)
     p = sub.add_parser("merge"); p.add_argument("main"); p.add_argument("new")
     p.add_argument("--drop", action="append", default=[], help="also remove this code's old rows")
     p.set_defaults(f=cmd_merge)
     p = sub.add_parser("report"); p.add_argument("tsv"); p.add_argument("out")
     p.add_argument("--title", default="")
+    p.add_argument("--history", default="", help="history.tsv of the headline figures to show")
     p.add_argument("--meta", action="append", default=[], help="KEY=VALUE")
     p.set_defaults(f=cmd_report)
     args = ap.parse_args()
