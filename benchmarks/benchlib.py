@@ -10,6 +10,7 @@
     benchlib.py detail JSON              -> "key=value ..." of a wetdem run (contacts, imbalance,
                                             halo bytes, and for a wet run bridges and liquid drift;
                                             audit=S%/N: the audits' share of the run at every N steps)
+    benchlib.py header                   -> the results table's header line (COLUMNS, tab-separated)
     benchlib.py rss FILE                 -> "max sum" (KiB) of the ranks' peak resident set sizes
                                             that /usr/bin/time -a -f %M wrote to FILE
     benchlib.py history-add TSV HISTORY  -> append TSV's headline figures (ratios to LAMMPS, wet/dry
@@ -589,6 +590,7 @@ def main():
     p.set_defaults(f=cmd_data2csv)
     p = sub.add_parser("summary"); p.add_argument("json"); p.set_defaults(f=cmd_summary)
     p = sub.add_parser("rss"); p.add_argument("file"); p.set_defaults(f=cmd_rss)
+    p = sub.add_parser("header"); p.set_defaults(f=lambda args: print("\t".join(COLUMNS)))
     p = sub.add_parser("history-add"); p.add_argument("tsv"); p.add_argument("history")
     p.set_defaults(f=cmd_history_add)
     p = sub.add_parser("detail"); p.add_argument("json"); p.set_defaults(f=cmd_detail)

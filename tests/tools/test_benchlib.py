@@ -22,6 +22,10 @@ def expect(cond, what):
 
 
 with tempfile.TemporaryDirectory() as tmp:
+    # the header benchmarks/run writes its rows under names every column, the memory ones included
+    expect(run("header").rstrip("\n").split("\t") == benchlib.COLUMNS, "header: the COLUMNS")
+    expect(benchlib.COLUMNS[-2:] == ["rss_max_kib", "rss_sum_kib"], "header: the memory columns last")
+
     # /usr/bin/time -a -f %M of two ranks: max and sum in KiB
     rss = os.path.join(tmp, "rss.txt")
     with open(rss, "w") as f:
