@@ -2,18 +2,40 @@
 
 namespace wetdem {
 
+namespace {
+
+/// The doubles of a vector of Vec3 (three packed doubles each, core/contact_history.hpp checks).
+double* as_doubles(std::vector<Vec3>& v) noexcept { return reinterpret_cast<double*>(v.data()); }
+const double* as_doubles(const std::vector<Vec3>& v) noexcept { return reinterpret_cast<const double*>(v.data()); }
+
+}  // namespace
+
 void kick_half(ParticleStore& store, double dt) noexcept
 {
+    // On the vectors' doubles through restricted pointers, so the loop vectorises; the same
+    // operations as v += (dt/2 / m) F per component, so the same bits.
     const double half = 0.5 * dt;
-    for (std::size_t i = 0; i < store.num_owned(); ++i) {
-        store.v[i] += (half / store.mass[i]) * store.force[i];
-        store.omega[i] += (half / store.inertia[i]) * store.torque[i];
+    const std::size_t n = store.num_owned();
+    double* __restrict const v = as_doubles(store.v);
+    double* __restrict const w = as_doubles(store.omega);
+    const double* __restrict const f = as_doubles(store.force);
+    const double* __restrict const t = as_doubles(store.torque);
+    const double* __restrict const m = store.mass.data();
+    const double* __restrict const inertia = store.inertia.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double a = half / m[i], b = half / inertia[i];
+        for (std::size_t c = 0; c < 3; ++c) {
+            v[3 * i + c] += a * f[3 * i + c];
+            w[3 * i + c] += b * t[3 * i + c];
+        }
     }
 }
 
 void drift(ParticleStore& store, double dt) noexcept
 {
-    for (std::size_t i = 0; i < store.num_owned(); ++i) store.x[i] += dt * store.v[i];
+    double* __restrict const x = as_doubles(store.x);
+    const double* __restrict const v = as_doubles(store.v);
+    for (std::size_t k = 0; k < 3 * store.num_owned(); ++k) x[k] += dt * v[k];
 }
 
 void reset_forces_to_gravity(ParticleStore& store, const Vec3& gravity) noexcept
