@@ -22,7 +22,6 @@
 
 namespace wetdem {
 
-
 /// A contact's history with its key, as it travels between ranks (parallel/records.hpp).
 struct HistoryRecord {
     PairKey key;

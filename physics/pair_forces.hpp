@@ -43,7 +43,6 @@ struct PairResults {
     /// One per incidence entry of the list (and the dump slot last): the share of the entry's
     /// pair on the entry's particle, zero where the pair exerts no force.
     std::vector<PairShare> share;
-    std::uint64_t share_list_build = ~std::uint64_t{0};
     std::vector<std::uint8_t> exerts_force;    ///< per pair, 1: it exerts a force this step (touching or bridged)
     std::vector<std::uint8_t> exerted_before;  ///< exerts_force of the previous call (same list build)
     /// 0 only for a pair known not to be engaged (ContactHistory::engaged) at the end of the last
@@ -51,7 +50,9 @@ struct PairResults {
     /// the list is rebuilt. It stays valid because between two calls a pair can only gain a
     /// bridge while it touches (the liquid events).
     std::vector<std::uint8_t> may_be_engaged;
-    std::uint64_t may_be_engaged_list_build = ~std::uint64_t{0};
+    /// The list build that share, exerts_force and may_be_engaged belong to (all three are set
+    /// up again when the list is rebuilt).
+    std::uint64_t list_build = ~std::uint64_t{0};
     std::vector<std::uint32_t> touching_pairs;  ///< this step's touching pairs
     std::vector<std::uint32_t> apart_engaged;   ///< this step's apart pairs that may be engaged, then the bridged ones
     ContactBatch touching;                      ///< one block of touching pairs
@@ -177,7 +178,7 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
         wet[k] = liquid != nullptr && h.wet;
         if (wet[k])
             bridges.add(p, batch.get(column::d{}, k), a.radius[a.first[p]], a.radius[a.second[p]], h.bridge_volume());
-        else if (liquid != nullptr && !h.wet && !h.formed_dry)
+        else if (liquid != nullptr && !h.formed_dry)  // touching, no bridge
             a.events[p] = BridgeEvent::form;
     }
     if (bridges.size() != 0) evaluate_bridges(bridges, *liquid);
@@ -222,19 +223,17 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
-    if (results.share_list_build != list.build_count() || results.share.size() != list.incidence.size() + 1) {
+    if (results.list_build != list.build_count() || results.share.size() != list.incidence.size() + 1 ||
+        results.may_be_engaged.size() != n_pairs) {
         results.share.assign(list.incidence.size() + 1, PairShare{});
         results.exerts_force.assign(n_pairs, 0);
-        results.share_list_build = list.build_count();
+        results.may_be_engaged.resize(n_pairs);
+        for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
+        results.list_build = list.build_count();
     }
     std::swap(results.exerts_force, results.exerted_before);
     results.exerts_force.resize(n_pairs);
     events.assign(n_pairs, BridgeEvent::none);
-    if (results.may_be_engaged_list_build != list.build_count() || results.may_be_engaged.size() != n_pairs) {
-        results.may_be_engaged.resize(n_pairs);
-        for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
-        results.may_be_engaged_list_build = list.build_count();
-    }
     results.touching_pairs.resize(n_pairs);
     results.apart_engaged.resize(n_pairs);
     const pair_pass::Arrays a{list.first.data(), list.second.data(), list.slot_first.data(), list.slot_second.data(),
