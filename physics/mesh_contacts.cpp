@@ -1,44 +1,31 @@
 #include "physics/mesh_contacts.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace wetdem::physics {
 namespace {
 
-bool has_face_contact_on(const std::vector<MeshContact>& touching, std::uint32_t triangle) noexcept
+/// Order of precedence among the touching contacts: the deeper first, then face before edge
+/// before vertex, then the lower triangle (a total order, so exactly one contact of a group wins).
+bool precedes(const MeshContact& a, const MeshContact& b) noexcept
 {
-    return std::any_of(touching.begin(), touching.end(), [&](const MeshContact& c) {
-        return c.feature == TriangleFeature::face && c.triangle == triangle;
-    });
+    if (a.overlap != b.overlap) return a.overlap > b.overlap;
+    if (a.feature != b.feature) return a.feature < b.feature;
+    return a.triangle < b.triangle;
 }
 
-bool kept(const std::vector<MeshContact>& out, TriangleFeature feature, std::uint32_t id) noexcept
+/// Whether contact c on an edge or a vertex is shadowed: a touching contact on a triangle of
+/// that edge or vertex precedes it.
+bool shadowed(const TriangleMesh& mesh, const std::vector<MeshContact>& touching, const MeshContact& c) noexcept
 {
-    return std::any_of(out.begin(), out.end(),
-                       [&](const MeshContact& c) { return c.feature == feature && c.feature_id == id; });
-}
-
-/// Whether an edge contact is shadowed: a triangle of the edge touches with its face.
-bool edge_shadowed(const TriangleMesh& mesh, const std::vector<MeshContact>& touching, std::uint32_t edge) noexcept
-{
-    for (std::uint32_t k = mesh.edge_offsets[edge]; k < mesh.edge_offsets[edge + 1]; ++k)
-        if (has_face_contact_on(touching, mesh.edge_triangles[k])) return true;
+    const bool on_edge = c.feature == TriangleFeature::edge;
+    for (const MeshContact& other : touching) {
+        if (&other == &c || !precedes(other, c)) continue;
+        if (on_edge ? mesh.edge_has_triangle(c.feature_id, other.triangle)
+                    : mesh.vertex_has_triangle(c.feature_id, other.triangle))
+            return true;
+    }
     return false;
-}
-
-/// Whether a vertex contact is shadowed: a triangle of the vertex touches with its face, or an
-/// edge ending at the vertex has a kept contact.
-bool vertex_shadowed(const TriangleMesh& mesh, const std::vector<MeshContact>& touching,
-                     const std::vector<MeshContact>& out, std::uint32_t vertex) noexcept
-{
-    for (std::uint32_t k = mesh.vertex_offsets[vertex]; k < mesh.vertex_offsets[vertex + 1]; ++k)
-        if (has_face_contact_on(touching, mesh.vertex_triangles[k])) return true;
-    return std::any_of(out.begin(), out.end(), [&](const MeshContact& c) {
-        if (c.feature != TriangleFeature::edge) return false;
-        const auto& ends = mesh.edges[c.feature_id];
-        return ends[0] == vertex || ends[1] == vertex;
-    });
 }
 
 }  // namespace
@@ -67,19 +54,8 @@ void sphere_mesh_contacts(const TriangleMesh& mesh, const Vec3& x, double r, con
         c.overlap = r - d;
         touching.push_back(c);
     }
-    // faces, then edges, then vertices decide; each pass reads the decisions of the ones before
     for (const MeshContact& c : touching)
-        if (c.feature == TriangleFeature::face) out.push_back(c);
-    for (const MeshContact& c : touching)
-        if (c.feature == TriangleFeature::edge && !kept(out, TriangleFeature::edge, c.feature_id) &&
-            !edge_shadowed(mesh, touching, c.feature_id))
-            out.push_back(c);
-    for (const MeshContact& c : touching)
-        if (c.feature == TriangleFeature::vertex && !kept(out, TriangleFeature::vertex, c.feature_id) &&
-            !vertex_shadowed(mesh, touching, out, c.feature_id))
-            out.push_back(c);
-    std::sort(out.begin(), out.end(),
-              [](const MeshContact& a, const MeshContact& b) { return a.triangle < b.triangle; });
+        if (c.feature == TriangleFeature::face || !shadowed(mesh, touching, c)) out.push_back(c);
 }
 
 }  // namespace wetdem::physics

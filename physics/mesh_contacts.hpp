@@ -3,18 +3,21 @@
 // feature of the surface, however many triangles share that feature.
 //
 // Each candidate triangle t gives its closest point q_t to x and the feature q_t lies on
-// (physics/closest_point_triangle.hpp); t touches when |x - q_t| < r. Of the touching ones:
-//   - a face contact is kept;
-//   - an edge contact is kept unless one of the edge's triangles has a face contact, and only
-//     once per edge (a sphere on the ridge between two faces touches the ridge once);
-//   - a vertex contact is kept unless one of the vertex's triangles has a face contact or one of
-//     its edges has a kept edge contact, and only once per vertex (a sphere in the apex of a
-//     fan of six triangles touches it once).
-// A sphere sliding over the shared edge of two coplanar triangles so goes face -> edge -> face
-// with the same normal and overlap throughout: no bump. Two faces meeting at a concave crease
-// both keep their face contacts: the sphere does touch both.
-// The kept contact of a feature is the one of its lowest-numbered touching triangle; contacts
-// come out in triangle order. For each contact:
+// (physics/closest_point_triangle.hpp); t touches when |x - q_t| < r. Of the touching ones, a
+// face contact is always kept; a contact on an edge or a vertex is kept unless a touching
+// contact on one of the triangles meeting at that edge or vertex precedes it: is deeper, or as
+// deep and on a face, or as deep on the same kind of feature of a lower triangle. So
+//   - a sphere on the ridge between two faces touches the ridge once, and one in the apex of a
+//     fan of six triangles touches the apex once (the group's first contact wins);
+//   - on a flat or gently curved surface only the closest point of the triangles around it
+//     counts: a sphere sliding over the shared edge of two coplanar triangles goes
+//     face -> edge -> face with the same normal and overlap throughout (no bump);
+//   - two faces meeting at a concave crease both keep their face contacts (the sphere does
+//     touch both).
+// Only neighbours of the feature are compared, so triangles should be larger than the disc of
+// the surface within r of x (radius sqrt(2 r delta), about 0.2 mm for the paper's beads); on a
+// finer mesh a sphere may get a second contact from a triangle two rings away.
+// Contacts come out in the candidates' (ascending triangle) order. For each contact:
 //   d = |x - q|,  overlap = r - d,  normal n = (x - q) / d (the triangle's normal, towards x, at
 //   d = 0),  R* = r (a flat face; also used on edges and vertices).
 // Units: m.

@@ -1,0 +1,145 @@
+#include "physics/mesh_wall_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace wetdem::physics {
+namespace {
+
+bool share_a_vertex(const TriangleMesh& mesh, std::uint32_t a, std::uint32_t b) noexcept
+{
+    for (const std::uint32_t va : mesh.corners[a])
+        for (const std::uint32_t vb : mesh.corners[b])
+            if (va == vb) return true;
+    return false;
+}
+
+void open_slot(MeshSlot& slot) noexcept { slot = MeshSlot{}; }
+
+}  // namespace
+
+MeshWall::MeshWall(TriangleMesh surface, const MeshMotion& how, double reach)
+    : mesh(std::move(surface)), grid(mesh, reach), motion(how)
+{
+    for (const Vec3& v : mesh.vertices) extent = std::max(extent, (v - motion.centre).norm());
+}
+
+void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t)
+{
+    std::unordered_map<GlobalId, MeshSlots> kept;
+    for (std::size_t n = 0; n < particle_.size(); ++n) {
+        const MeshSlots& slots = slots_[n];
+        if (std::any_of(slots.begin(), slots.end(), [](const MeshSlot& q) { return q.mesh != k_free_slot; }))
+            kept.emplace(s.gid[particle_[n]], slots);  // the free ones are dropped below
+    }
+    margin_ = margin;
+    binned_at_.clear();
+    for (const MeshWall& m : meshes) binned_at_.push_back(mesh_pose(m.motion, t));
+    particle_.clear();
+    slots_.clear();
+    offsets_.assign(1, 0);
+    cand_mesh_.clear();
+    cand_triangle_.clear();
+    block_of_.assign(s.num_owned(), k_free_slot);
+    for (std::size_t i = 0; i < s.num_owned(); ++i) {
+        const std::size_t before = cand_triangle_.size();
+        const double reach = s.radius[i] + margin;
+        for (std::uint32_t m = 0; m < meshes.size(); ++m) {
+            const Vec3 p = binned_at_[m].to_body(s.x[i]);
+            const std::uint32_t *first, *last;
+            meshes[m].grid.near(p, first, last);
+            const TriangleMesh& mesh = meshes[m].mesh;
+            for (const std::uint32_t* tri = first; tri != last; ++tri) {
+                const ClosestPoint q = closest_point_on_triangle(p, mesh.corner(*tri, 0), mesh.corner(*tri, 1),
+                                                                 mesh.corner(*tri, 2));
+                if ((p - q.point).squaredNorm() < reach * reach) {
+                    cand_mesh_.push_back(m);
+                    cand_triangle_.push_back(*tri);
+                }
+            }
+        }
+        const auto found = kept.find(s.gid[i]);
+        if (cand_triangle_.size() == before && found == kept.end()) continue;
+        block_of_[i] = static_cast<std::uint32_t>(particle_.size());
+        particle_.push_back(static_cast<std::uint32_t>(i));
+        MeshSlots& slots = slots_.emplace_back();
+        if (found != kept.end())
+            for (const MeshSlot& q : found->second)
+                if (q.mesh != k_free_slot) slots.push_back(q);
+        offsets_.push_back(static_cast<std::uint32_t>(cand_triangle_.size()));
+    }
+}
+
+bool MeshContacts::needs_binning(const std::vector<MeshWall>& meshes, double displacement, double t) const
+{
+    if (binned_at_.size() != meshes.size()) return true;
+    for (std::size_t m = 0; m < meshes.size(); ++m) {
+        const MeshPose now = mesh_pose(meshes[m].motion, t);
+        const double reach = meshes[m].extent + margin_ + displacement;
+        if (displacement + body_frame_drift(binned_at_[m], now, reach) >= margin_) return true;
+    }
+    return false;
+}
+
+const MeshSlots* MeshContacts::slots_of(std::size_t i) const noexcept
+{
+    if (i >= block_of_.size() || block_of_[i] == k_free_slot) return nullptr;
+    return &slots_[block_of_[i]];
+}
+
+void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& mesh, const MeshPose& pose,
+                               const Vec3& x, double r)
+{
+    // this particle's candidates on mesh m: a run of the (mesh, triangle) rows
+    const std::uint32_t* mesh_of = cand_mesh_.data();
+    std::uint32_t first = offsets_[n], last = offsets_[n + 1];
+    while (first < last && mesh_of[first] < m) ++first;
+    std::uint32_t end = first;
+    while (end < last && mesh_of[end] == m) ++end;
+    sphere_mesh_contacts(mesh.mesh, pose.to_body(x), r, cand_triangle_.data() + first, end - first, found_, work_);
+
+    MeshSlots& slots = slots_[n];
+    const auto count = static_cast<std::uint32_t>(slots.size());
+    taken_.assign(count, 0);
+    claimed_.assign(found_.size(), k_free_slot);
+    // 1. the slot on the contact's own triangle
+    for (std::size_t k = 0; k < found_.size(); ++k)
+        for (std::uint32_t q = 0; q < count; ++q)
+            if (!taken_[q] && slots[q].mesh == m && slots[q].triangle == found_[k].triangle) {
+                claimed_[k] = q;
+                taken_[q] = 1;
+                break;
+            }
+    // 2. a slot on a neighbouring triangle (the contact slid over an edge or a vertex)
+    for (std::size_t k = 0; k < found_.size(); ++k) {
+        if (claimed_[k] != k_free_slot) continue;
+        for (std::uint32_t q = 0; q < count; ++q)
+            if (!taken_[q] && slots[q].mesh == m && share_a_vertex(mesh.mesh, slots[q].triangle, found_[k].triangle)) {
+                claimed_[k] = q;
+                taken_[q] = 1;
+                slots[q].triangle = found_[k].triangle;
+                break;
+            }
+    }
+    // 3. this mesh's slots no contact claimed open
+    for (std::uint32_t q = 0; q < count; ++q)
+        if (!taken_[q] && slots[q].mesh == m) open_slot(slots[q]);
+    // 4. new contacts take free slots, or new ones
+    for (std::size_t k = 0; k < found_.size(); ++k) {
+        if (claimed_[k] != k_free_slot) continue;
+        std::uint32_t q = 0;
+        while (q < count && (taken_[q] || slots[q].mesh != k_free_slot)) ++q;
+        if (q == count) {
+            q = static_cast<std::uint32_t>(slots.size());
+            slots.emplace_back();
+            taken_.push_back(0);
+        }
+        claimed_[k] = q;
+        taken_[q] = 1;
+        slots[q].mesh = m;
+        slots[q].triangle = found_[k].triangle;
+    }
+}
+
+}  // namespace wetdem::physics

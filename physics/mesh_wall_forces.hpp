@@ -1,0 +1,157 @@
+#pragma once
+// Contact forces between particles and mesh walls (triangulated surfaces in rigid motion), for
+// any contact law, with the same laws as the analytic walls (physics/wall_forces.hpp).
+//
+// Per step, for every owned particle i near a mesh m (its candidates, below), in mesh order:
+//   p = the centre moved into m's body frame (physics/mesh_motion.hpp)
+//   -> one contact per touched face, edge or vertex (physics/mesh_contacts.hpp), in triangle order
+//   -> back in the lab: point q, normal n (from the surface to i), overlap delta, R* = r_i
+//   -> PairState: b_i = r_i - delta, b_j = 0, m* = m_i,
+//      v_contact = v_i + omega_i x (-b_i n) - u_m(q),  omega_rel = omega_i - Omega_m
+//   -> the law with the springs of the contact's slot; force and torque added to i in that order.
+// History: each particle near a mesh has slots, each holding one contact's history (springs,
+// flags) and the triangle it was last on. A contact takes the slot on its own triangle, else an
+// unclaimed slot on a triangle sharing a vertex with it (the contact slid onto a neighbouring
+// face: its springs go on), else a free slot (a new one when none is free); slots left unclaimed
+// open (springs cleared, freed; free slots are dropped at the next binning).
+// All of it depends on the particle's own state only, so the forces are the same on any number
+// of ranks.
+// Candidates: at each binning, the triangles of m within r_i + margin of p (TriangleGrid); they
+// stay valid while the particle's lab displacement plus the mesh's body-frame drift since the
+// binning stays below margin (MeshContacts::needs_binning). Units: SI.
+#include "core/contact_history.hpp"
+#include "core/particle_store.hpp"
+#include "physics/contact_batch.hpp"
+#include "physics/mesh_contacts.hpp"
+#include "physics/mesh_motion.hpp"
+#include "physics/triangle_grid.hpp"
+
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace wetdem::physics {
+
+/// One mesh wall: its surface in the body frame, the grid over it and its motion.
+struct MeshWall {
+    TriangleMesh mesh;
+    TriangleGrid grid;
+    MeshMotion motion;
+    double extent = 0.0;  ///< largest distance of a vertex from motion.centre, m
+
+    /// \pre reach > 0: the largest particle radius plus the binning margin
+    MeshWall(TriangleMesh surface, const MeshMotion& how, double reach);
+};
+
+inline constexpr std::uint32_t k_free_slot = 0xffffffffu;
+
+/// The history of one particle-mesh contact.
+struct MeshSlot {
+    std::uint32_t mesh = k_free_slot;  ///< which mesh, or k_free_slot
+    std::uint32_t triangle = 0;        ///< the triangle the contact was on at the last step
+    ContactHistory history;
+};
+using MeshSlots = std::vector<MeshSlot>;
+
+/// The candidates and contact slots of the particles near mesh walls.
+class MeshContacts {
+public:
+    /// Lists, for every owned particle, the triangles of each mesh within r_i + margin of it at
+    /// time t, keeping the slots of the particles that had some (by global id).
+    void bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t);
+    /// Whether a particle that moved at most `displacement` (lab) since the last bin() may have
+    /// come within reach of a triangle it does not list, at time t.
+    [[nodiscard]] bool needs_binning(const std::vector<MeshWall>& meshes, double displacement, double t) const;
+
+    [[nodiscard]] std::size_t num_near() const noexcept { return particle_.size(); }
+    /// The slots of particle i (owned index), or nullptr when it is near no mesh.
+    [[nodiscard]] const MeshSlots* slots_of(std::size_t i) const noexcept;
+
+    template <class Law>
+    friend void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes, MeshContacts& c,
+                                     const std::vector<typename Law::Params>& params, double t, double dt);
+
+private:
+    struct Staged {
+        std::uint32_t near;  // index into particle_
+        std::uint32_t slot;  // into slots_[near]
+    };
+    /// Finds particle n's contacts with mesh m at time t and gives each its slot (see the header).
+    void contacts_of(std::size_t n, std::uint32_t m, const MeshWall& mesh, const MeshPose& pose, const Vec3& x,
+                     double r);
+
+    std::vector<std::uint32_t> particle_;    // owned index of each near particle
+    std::vector<MeshSlots> slots_;           // per near particle
+    std::vector<std::uint32_t> offsets_;     // compressed rows: near particle -> (mesh, triangle) candidates
+    std::vector<std::uint32_t> cand_mesh_, cand_triangle_;
+    std::vector<std::uint32_t> block_of_;    // owned index -> near particle, or k_free_slot
+    std::vector<MeshPose> binned_at_;
+    double margin_ = 0.0;
+    // scratch of one step
+    std::vector<MeshContact> found_, work_;
+    std::vector<std::uint32_t> claimed_;  // per found contact: its slot
+    std::vector<unsigned char> taken_;    // per slot of the particle: claimed this step
+    StateBatch batch_;
+    std::vector<Staged> staged_;
+};
+
+/// The mesh wall contacts of every particle near a mesh at time t, added to s.force and
+/// s.torque (params[m]: the law's parameters of mesh m). \pre c.bin() was called with these
+/// meshes and the store's current owned particles.
+template <class Law>
+void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes, MeshContacts& c,
+                          const std::vector<typename Law::Params>& params, double t, double dt)
+{
+    constexpr std::size_t k_block = 256;
+    std::vector<MeshPose> poses;
+    poses.reserve(meshes.size());
+    for (const MeshWall& m : meshes) poses.push_back(mesh_pose(m.motion, t));
+    for (std::uint32_t m = 0; m < meshes.size(); ++m) {
+        c.batch_.clear(2 * k_block);
+        c.staged_.clear();
+        const auto flush = [&]() {
+            evaluate_states<Law>(c.batch_, params[m], dt);
+            for (std::size_t k = 0; k < c.batch_.size(); ++k) {
+                const auto& st = c.staged_[k];
+                const std::uint32_t i = c.particle_[st.near];
+                ContactHistory& h = c.slots_[st.near][st.slot].history;
+                h.tangential_spring = to_vec3(c.batch_.get(column::tangential_spring{}, k));
+                h.rolling_spring = to_vec3(c.batch_.get(column::rolling_spring{}, k));
+                h.touching = true;
+                s.force[i] += to_vec3(c.batch_.get(column::force_on_i{}, k));
+                s.torque[i] += to_vec3(c.batch_.get(column::torque_on_i{}, k));
+            }
+            c.batch_.clear(2 * k_block);
+            c.staged_.clear();
+        };
+        for (std::size_t n = 0; n < c.particle_.size(); ++n) {
+            const std::uint32_t i = c.particle_[n];
+            c.contacts_of(n, m, meshes[m], poses[m], s.x[i], s.radius[i]);
+            for (std::size_t k = 0; k < c.found_.size(); ++k) {
+                const MeshContact& f = c.found_[k];
+                const Vec3 normal = poses[m].direction_to_lab(f.normal);
+                const Vec3 point = poses[m].to_lab(f.point);
+                PairState state;
+                state.normal = to_lane(normal);
+                state.overlap = f.overlap;
+                state.branch_i = s.radius[i] - f.overlap;
+                state.branch_j = 0.0;
+                state.v_contact =
+                    to_lane(Vec3(s.v[i] - state.branch_i * s.omega[i].cross(normal) - poses[m].surface_velocity(point)));
+                state.omega_rel = to_lane(Vec3(s.omega[i] - poses[m].angular_velocity));
+                state.r_eff = s.radius[i];
+                state.m_eff = s.mass[i];
+                const std::uint32_t slot = c.claimed_[k];
+                const ContactHistory& h = c.slots_[n][slot].history;
+                c.batch_.add(static_cast<std::uint32_t>(c.staged_.size()), state, to_lane(h.tangential_spring),
+                             to_lane(h.rolling_spring));
+                c.staged_.push_back({static_cast<std::uint32_t>(n), slot});
+            }
+            if (c.batch_.size() >= k_block) flush();  // a particle adds fewer than k_block contacts
+        }
+        flush();
+    }
+}
+
+}  // namespace wetdem::physics
