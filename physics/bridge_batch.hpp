@@ -4,8 +4,11 @@
 // vectorises:
 //   force_on_first = -(f(R, V_b, S) / |d|) d,   S = |d| - r_i - r_j,   R = 2 r_i r_j / (r_i + r_j)
 //   ruptures       = 1 when S exceeds the rupture distance of V_b (then the force is not applied)
-// with d = x_i - x_j (m), V_b the bridge volume (m^3), forces in N. Each bridge on its own, so
-// the bits are those of one bridge evaluated alone.
+// with d = x_i - x_j (m), V_b the bridge volume (m^3), forces in N. With a viscosity > 0 the
+// viscous force joins the capillary one, force_on_first = -((f + F_v(R*, V_b, S, v_n)) / |d|) d,
+// v_n = (v_i - v_j) . d / |d| (physics/viscous_bridge.hpp); with none the loop is the capillary
+// one alone (the bits of a run without the viscous force). Each bridge on its own, so the bits
+// are those of one bridge evaluated alone.
 #include "physics/liquid_bridge.hpp"
 #include "physics/staged_columns.hpp"
 
@@ -15,25 +18,29 @@
 
 namespace wetdem::physics {
 
-using BridgeColumns = ColumnList<column::d, column::radius_i, column::radius_j, column::bridge_volume,
+using BridgeColumns = ColumnList<column::d, column::dv, column::radius_i, column::radius_j, column::bridge_volume,
                                  column::force_on_first, column::ruptures>;
 
 /// The bridged pairs of a step; tag = the list pair.
 class BridgeBatch : public StagedBatch<BridgeColumns> {
 public:
-    void add(std::uint32_t p, const Lane3<double>& d_ij, double r_i, double r_j, double volume) noexcept
+    /// dv_ij = v_i - v_j is read only with a viscous force (pass zeros without one).
+    void add(std::uint32_t p, const Lane3<double>& d_ij, const Lane3<double>& dv_ij, double r_i, double r_j,
+             double volume) noexcept
     {
         const std::size_t k = push(p);
         const StagedView<BridgeColumns> col = view();
         col.put(column::d{}, k, d_ij);
+        col.put(column::dv{}, k, dv_ij);
         col.put(column::radius_i{}, k, r_i);
         col.put(column::radius_j{}, k, r_j);
         col.put(column::bridge_volume{}, k, volume);
     }
 };
 
-/// Fills force_on_first and ruptures of every bridge of the batch (see the header).
-inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
+/// The loop of evaluate_bridges, with or without the viscous force.
+template <bool Viscous>
+void evaluate_bridges_loop(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
 {
     const std::size_t n = b.size();
     const StagedView<BridgeColumns> col = b.view();
@@ -44,9 +51,30 @@ inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) n
         const double volume = col.get(column::bridge_volume{}, k);
         const double dist = std::sqrt(squared_norm(d)), separation = dist - (r_i + r_j);
         const double f = capillary_force(liquid, bridge_radius(r_i, r_j), volume, separation);
-        col.put(column::force_on_first{}, k, -((f / dist) * d));
+        if constexpr (Viscous) {
+            const double v_n = dot(col.get(column::dv{}, k), d) / dist;
+            const double f_v = viscous_bridge_force(liquid.viscous, viscous_radius(r_i, r_j), volume, separation, v_n);
+            col.put(column::force_on_first{}, k, -(((f + f_v) / dist) * d));
+        } else {
+            col.put(column::force_on_first{}, k, -((f / dist) * d));
+        }
         col.put(column::ruptures{}, k, select(bridge_ruptures(liquid, volume, separation), 1.0, 0.0));
     }
+}
+
+/// Whether the bridges of `liquid` exert a viscous force (then their dv is read).
+[[nodiscard]] inline bool has_viscous_force(const LiquidBridgeParams& liquid) noexcept
+{
+    return liquid.viscous.viscosity > 0.0;
+}
+
+/// Fills force_on_first and ruptures of every bridge of the batch (see the header).
+inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
+{
+    if (has_viscous_force(liquid))
+        evaluate_bridges_loop<true>(b, liquid);
+    else
+        evaluate_bridges_loop<false>(b, liquid);
 }
 
 }  // namespace wetdem::physics

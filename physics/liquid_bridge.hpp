@@ -11,12 +11,14 @@
 // S is the surface separation |x_i - x_j| - r_i - r_j (m), V_b the bridge volume (m^3),
 // sigma the surface tension (N/m), theta the contact angle. The force is attractive, along the
 // line of centres, and zero when V_b = 0. It is added outside the contact law, so it enters
-// neither the normal damping nor the Coulomb limit.
+// neither the normal damping nor the Coulomb limit. An optional viscous force of the bridge
+// (physics/viscous_bridge.hpp) is added the same way.
 // Refs: C. D. Willett et al., Langmuir 16 (2000) 9396, doi:10.1021/la000657y;
 //       R. Mani, D. Kadau, H. J. Herrmann, Granular Matter 15 (2013) 447, doi:10.1007/s10035-013-0408-x;
 //       G. Lian, C. Thornton, M. J. Adams, J. Colloid Interface Sci. 161 (1993) 138.
 #include "core/lanes.hpp"
 #include "core/vec3.hpp"
+#include "physics/viscous_bridge.hpp"
 
 #include <cmath>
 
@@ -30,14 +32,17 @@ struct LiquidBridgeParams {
     double v_max_absolute = 0.0;    ///< m^3, > 0 replaces beta
     double v_min = 0.0;             ///< no bridge forms when the available liquid is <= v_min, m^3
     double distribution = 0.5;      ///< C_D, share of a ruptured half spread over the other bridges, -
+    ViscousBridgeParams viscous;    ///< the optional viscous force of the bridge (physics/viscous_bridge.hpp)
 };
 
 [[nodiscard]] inline LiquidBridgeParams make_liquid_bridge_params(double sigma, double contact_angle_rad, double beta,
                                                                   double v_max_absolute, double v_min,
-                                                                  double distribution) noexcept
+                                                                  double distribution,
+                                                                  ViscousBridgeParams viscous = {}) noexcept
 {
     const double factor = 1.0 + 0.5 * contact_angle_rad;
-    return {sigma * std::cos(contact_angle_rad), factor, factor * factor * factor, beta, v_max_absolute, v_min, distribution};
+    return {sigma * std::cos(contact_angle_rad), factor, factor * factor * factor, beta, v_max_absolute, v_min, distribution,
+            viscous};
 }
 
 /// R = 2 r_i r_j / (r_i + r_j), m.

@@ -3,7 +3,8 @@
 //  1. evaluate: every listed pair, in canonical orientation (i = lower gid), from bit-identical
 //     inputs, so an owned-ghost pair gives the same bits on both ranks that see it; the result
 //     goes to the pair's slot, the contact history is updated in place. With liquid, the
-//     capillary force of the bridge (volume as at the start of the step) is added outside the
+//     capillary force of the bridge (volume as at the start of the step), and its viscous force
+//     when the liquid has a viscosity (physics/viscous_bridge.hpp), are added outside the
 //     contact law, and the pair is flagged for the liquid events of the step (formation on a new
 //     contact, rupture beyond the rupture distance).
 //  2. gather: each owned particle adds the results of its incident pairs in the order of the
@@ -140,7 +141,7 @@ inline void classify(const Arrays& a, std::size_t begin, std::size_t end, std::u
     n_apart = n_a;
 }
 
-/// Adds bridge b's capillary force to f, or, where the bridge ruptures, records its event.
+/// Adds bridge b's force (capillary, plus viscous if any) to f, or, where the bridge ruptures, records its event.
 inline void add_capillary_force(const BridgeBatch& bridges, std::size_t b, BridgeEvent* events, Vec3& f) noexcept
 {
     if (bridges.get(column::ruptures{}, b) == 0.0)
@@ -177,7 +178,8 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
         h.touching = true;
         wet[k] = liquid != nullptr && h.wet;
         if (wet[k])
-            bridges.add(p, batch.get(column::d{}, k), a.radius[a.first[p]], a.radius[a.second[p]], h.bridge_volume());
+            bridges.add(p, batch.get(column::d{}, k), batch.get(column::dv{}, k), a.radius[a.first[p]],
+                        a.radius[a.second[p]], h.bridge_volume());
         else if (liquid != nullptr && !h.formed_dry)  // touching, no bridge
             a.events[p] = BridgeEvent::form;
     }
@@ -189,15 +191,17 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
     }
 }
 
-/// 1d, one block of bridged pairs that are apart: the capillary force alone (zero where the bridge
-/// ruptures, which records its event).
+/// 1d, one block of bridged pairs that are apart: the capillary force (and the viscous one, if
+/// any) alone (zero where the bridge ruptures, which records its event).
 inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
                                const LiquidBridgeParams& liquid, BridgeBatch& bridges)
 {
     bridges.clear(k_pair_block);
+    const bool viscous = has_viscous_force(liquid);
     for (std::size_t k = 0; k < count; ++k) {
-        const std::uint32_t p = pairs[k];
-        bridges.add(p, to_lane(a.separation(p)), a.radius[a.first[p]], a.radius[a.second[p]], a.hist[p].bridge_volume());
+        const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
+        const Lane3<double> dv = viscous ? to_lane(Vec3(a.v[i] - a.v[j])) : Lane3<double>{0.0, 0.0, 0.0};
+        bridges.add(p, to_lane(a.separation(p)), dv, a.radius[i], a.radius[j], a.hist[p].bridge_volume());
     }
     evaluate_bridges(bridges, liquid);
     for (std::size_t k = 0; k < count; ++k) {

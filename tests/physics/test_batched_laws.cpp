@@ -182,23 +182,25 @@ TEMPLATE_TEST_CASE("With the constant-torque rolling law the vectorised pair and
     }
 }
 
-TEST_CASE("The vectorised bridge loop gives the bits of single capillary forces", "[physics][batch][liquid]")
+namespace {
+
+// Random bridges (apart, touching, ruptured, empty) staged in `batch` and evaluated at once,
+// against the force of each bridge on its own: -(f / |d|) d, or -((f + F_v) / |d|) d with a
+// viscosity. Returns the mismatches and counts the ruptured and the touching bridges.
+int bridge_batch_mismatches(const LiquidBridgeParams& liquid, BridgeBatch& batch, int& ruptured, int& touching)
 {
-    const LiquidBridgeParams liquid = make_liquid_bridge_params(0.0206, 0.3, 0.6, 0.0, 0.0, 0.5);
-    BridgeBatch batch;
     batch.clear(k_contacts);
-    int ruptured = 0, touching = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
         const double r_i = uniform(k, 0, 1e-3, 1.5e-3), r_j = uniform(k, 1, 1e-3, 1.5e-3);
         const double volume = k % 7 == 0 ? 0.0 : uniform(k, 2, 1e-13, 1e-10);
         const double separation = uniform(k, 3, -1e-5, 1.2e-3);
         batch.add(static_cast<std::uint32_t>(k), to_lane(Vec3((r_i + r_j + separation) * vec(k, 4, 1.0).normalized())),
-                  r_i, r_j, volume);
+                  to_lane(vec(k, 7, 0.3)), r_i, r_j, volume);
     }
     evaluate_bridges(batch, liquid);
     int mismatches = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
-        const Vec3 d = to_vec3(batch.get(column::d{}, k));
+        const Vec3 d = to_vec3(batch.get(column::d{}, k)), dv = to_vec3(batch.get(column::dv{}, k));
         const double r_i = batch.get(column::radius_i{}, k), r_j = batch.get(column::radius_j{}, k);
         const double volume = batch.get(column::bridge_volume{}, k);
         const double dist = std::sqrt(d.squaredNorm()), separation = dist - (r_i + r_j);
@@ -206,10 +208,26 @@ TEST_CASE("The vectorised bridge loop gives the bits of single capillary forces"
         ruptured += ruptures;
         touching += separation <= 0.0;
         mismatches += (batch.get(column::ruptures{}, k) != 0.0) != ruptures;
-        const Vec3 f = -((capillary_force(liquid, bridge_radius(r_i, r_j), volume, separation) / dist) * d);
-        mismatches += !same_bits(f, batch.get(column::force_on_first{}, k));
+        const double f = capillary_force(liquid, bridge_radius(r_i, r_j), volume, separation);
+        const double f_v = viscous_bridge_force(liquid.viscous, viscous_radius(r_i, r_j), volume, separation,
+                                                dot(to_lane(dv), to_lane(d)) / dist);
+        const Vec3 expected = has_viscous_force(liquid) ? Vec3(-(((f + f_v) / dist) * d)) : Vec3(-((f / dist) * d));
+        mismatches += !same_bits(expected, batch.get(column::force_on_first{}, k));
     }
+    return mismatches;
+}
+
+}  // namespace
+
+TEST_CASE("The vectorised bridge loop gives the bits of single capillary forces, with and without viscosity",
+          "[physics][batch][liquid]")
+{
+    const double viscosity = GENERATE(0.0, 0.05);
+    const LiquidBridgeParams liquid =
+        make_liquid_bridge_params(0.0206, 0.3, 0.6, 0.0, 0.0, 0.5, ViscousBridgeParams{viscosity, 2e-6});
+    BridgeBatch batch;
+    int ruptured = 0, touching = 0;
+    CHECK(bridge_batch_mismatches(liquid, batch, ruptured, touching) == 0);
     CHECK(ruptured > 50);
     CHECK(touching > 0);
-    CHECK(mismatches == 0);
 }
