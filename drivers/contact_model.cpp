@@ -4,6 +4,8 @@
 #include "io/errors.hpp"
 #include "io/size_distribution.hpp"
 
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace wetdem::drivers {
@@ -46,12 +48,35 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
     }
 }
 
+namespace {
+
+/// dt <= k_max_dt_fraction x m* / c_max for two of the smallest beads the case inserts: the
+/// explicit step must resolve the viscous relaxation of a bridge at its cut-off (m* / c ∝ r).
+void check_viscous_time_step(const io::SimulationSpec& spec, const physics::ViscousBridgeParams& viscous)
+{
+    const double r = io::radius_distribution(spec).min_radius();
+    const double m_eff = 0.5 * solid_sphere_mass(spec.particle.density, r);
+    const double t_v = m_eff / physics::viscous_damping_bound(viscous, physics::viscous_radius(r, r));
+    if (spec.time.dt > io::k_max_dt_fraction * t_v) {
+        std::ostringstream m;
+        m << "'time.dt' = " << spec.time.dt << " s is larger than " << io::k_max_dt_fraction << " x the viscous time m*/c = "
+          << std::setprecision(4) << t_v << " s of the bridges of particles of radius " << r
+          << " m (c = 6 pi eta R*^2 / s_min with 'liquid.viscosity' = " << viscous.viscosity
+          << " Pa s, 'liquid.viscous_min_separation' = " << viscous.min_separation << " m)";
+        throw io::CaseError(m.str());
+    }
+}
+
+}  // namespace
+
 std::optional<physics::LiquidBridgeParams> make_liquid_model(const io::SimulationSpec& spec)
 {
     if (!spec.liquid.enabled) return std::nullopt;
+    const physics::ViscousBridgeParams viscous{spec.liquid.viscosity, spec.liquid.viscous_min_separation};
+    if (viscous.viscosity > 0.0) check_viscous_time_step(spec, viscous);
     return physics::make_liquid_bridge_params(spec.liquid.surface_tension, spec.liquid.contact_angle_deg * k_pi / 180.0,
                                               spec.liquid.beta, spec.liquid.v_max, spec.liquid.v_min,
-                                              spec.liquid.distribution_coefficient);
+                                              spec.liquid.distribution_coefficient, viscous);
 }
 
 std::optional<physics::WallBridgeParams> make_wall_bridge_model(const io::SimulationSpec& spec,

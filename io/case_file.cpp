@@ -403,9 +403,21 @@ void check_radius_distribution(const SimulationSpec& s, const TomlValue& root, c
     }
 }
 
+/// A viscous force (liquid.viscosity > 0) needs its lubrication cut-off: the force grows as 1/s,
+/// so the cut-off sets its size at contact and no default would suit every bead and liquid.
+void check_viscous_bridges(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
+{
+    if (s.liquid.viscosity > 0.0 && !(s.liquid.viscous_min_separation > 0.0))
+        reader.fail(lookup(root, "liquid.viscosity"),
+                    "'liquid.viscosity' = " + format_number(s.liquid.viscosity) +
+                        " Pa s needs 'liquid.viscous_min_separation' > 0 (m), the separation below which the viscous "
+                        "force stops growing (e.g. the beads' surface roughness)");
+}
+
 void check_cross_keys(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
 {
     check_box(s, root, reader);
+    check_viscous_bridges(s, root, reader);
     check_radius_distribution(s, root, reader);
     check_init(s, root, reader);
     if (s.contact_model == ContactModel::LinearSpringDashpot) {

@@ -258,6 +258,13 @@ std::vector<KeyEntry> build_key_table()
                    {"-", "wall bridges: V_max = wall_beta r³"}),
         number_key("liquid.wall_v_max", k_non_negative, member(&S::liquid, &LiquidSpec::wall_v_max),
                    {"m³", "absolute wall-bridge V_max; > 0 replaces `wall_beta`"}),
+        number_key("liquid.viscosity", k_non_negative, member(&S::liquid, &LiquidSpec::viscosity),
+                   {"Pa·s", "dynamic viscosity η of the liquid: > 0 adds the viscous force of the particle–particle "
+                            "bridges (Pitois et al. 2000, see \"Viscous bridge force\"); 0 = none"}),
+        number_key("liquid.viscous_min_separation", k_positive, member(&S::liquid, &LiquidSpec::viscous_min_separation),
+                   {"m", "`viscosity` > 0 (required): the lubrication cut-off s_min; the viscous force takes the "
+                         "separation max(S, s_min), touching pairs s_min",
+                    "none"}),
 
         number_key("time.dt", k_positive, member(&S::time, &TimeSpec::dt),
                    {"s", "time step; at most " + format_number(k_max_dt_fraction) +

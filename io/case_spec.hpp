@@ -103,6 +103,12 @@ struct LiquidSpec {
     bool wall_bridges = false;            ///< bridges between particles and walls (`liquid.wall_bridges`)
     double wall_beta = 0.6;               ///< wall bridges: V_max = wall_beta r^3 (`liquid.wall_beta`)
     double wall_v_max = 0.0;              ///< absolute wall V_max, m^3; > 0 replaces wall_beta (`liquid.wall_v_max`)
+    /// eta, Pa s: the viscous force of particle-particle bridges (physics/viscous_bridge.hpp);
+    /// 0 = none (`liquid.viscosity`)
+    double viscosity = 0.0;
+    /// s_min, m: the lubrication cut-off of the viscous force, required (> 0) when viscosity > 0;
+    /// 0 = not given (`liquid.viscous_min_separation`)
+    double viscous_min_separation = 0.0;
 };
 
 struct TimeSpec {             // [time]

@@ -82,6 +82,8 @@ initial_film_fraction = 0.01
 wall_bridges = true
 wall_beta = 0.4
 wall_v_max = 2e-12
+viscosity = 1e-3
+viscous_min_separation = 2e-6
 
 [time]
 dt = 1e-6
@@ -146,6 +148,8 @@ TEST_CASE("A full case file fills every member of the spec", "[io]")
     CHECK(s.liquid.wall_bridges);
     CHECK(s.liquid.wall_beta == 0.4);
     CHECK(s.liquid.wall_v_max == 2e-12);
+    CHECK(s.liquid.viscosity == 1e-3);
+    CHECK(s.liquid.viscous_min_separation == 2e-6);
     CHECK(s.time.dt == 1e-6);
     CHECK(s.time.end_time == 0.25);
     CHECK(s.time.output_interval == 0.005);
@@ -191,6 +195,7 @@ TEST_CASE("A case file with only the scenario gives the documented defaults", "[
     CHECK(s.parallel.force_rebalance_step == -1);
     CHECK_FALSE(s.liquid.enabled);
     CHECK(s.liquid.contact_angle_deg == 20.0);
+    CHECK(s.liquid.viscosity == 0.0);  // no viscous force: the runs of before the key existed
     CHECK(s.wall.friction == s.particle.material.friction);
     CHECK(s.wall.poisson_ratio == s.particle.material.poisson_ratio);
 }
@@ -312,6 +317,12 @@ TEST_CASE("Every refusal is one line that names the key", "[io]")
         {"[liquid]\ndistribution_coefficient = 1.5\n", "'liquid.distribution_coefficient' must be in [0, 1]"},
         {"[liquid]\nbeta = 0\n", "'liquid.beta' must be > 0"},
         {"[liquid]\nsurface_tension = -0.07\n", "'liquid.surface_tension' must be >= 0"},
+        {"[liquid]\nviscosity = -1e-3\n", "'liquid.viscosity' must be >= 0 (got -0.001)"},
+        {"[liquid]\nviscosity = \"water\"\n", "'liquid.viscosity' must be a number"},
+        {"[liquid]\nviscosity = 1e-3\n", "'liquid.viscosity' = 0.001 Pa s needs 'liquid.viscous_min_separation' > 0"},
+        {"[liquid]\nviscosity = 1e-3\nviscous_min_separation = 0\n", "'liquid.viscous_min_separation' must be > 0 (got 0)"},
+        {"[liquid]\nviscous_min_separation = -1e-6\n", "'liquid.viscous_min_separation' must be > 0"},
+        {"[liquid]\nviscous_min_separation = [1e-6]\n", "'liquid.viscous_min_separation' must be a number"},
         {"[parallel]\naudit_interval = 0\n", "'parallel.audit_interval' must be >= 1"},
         {"[time]\noutput_interval = 0\n", "'time.output_interval' must be > 0"},
     };
@@ -434,11 +445,12 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 80);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
+    CHECK(keys.size() == 82);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
                                // + particle.rolling_model, wall.rolling_model (#12) + 8 init radius keys (#16)
-                               // + drum.periodic_axis (#16)
+                               // + drum.periodic_axis (#16) + liquid.viscosity, liquid.viscous_min_separation (#16)
     for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max",
-                          "init.radius_distribution", "init.radii", "drum.periodic_axis"})
+                          "init.radius_distribution", "init.radii", "drum.periodic_axis", "liquid.viscosity",
+                          "liquid.viscous_min_separation"})
         CHECK(std::find(keys.begin(), keys.end(), k) != keys.end());
 }
 
