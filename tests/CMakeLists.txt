@@ -88,6 +88,22 @@ foreach(_np 2 3)
                        FIXTURES_REQUIRED invariance_drum_poly_wet PROCESSORS ${_np})
   list(APPEND _cli_tests invariance_drum_poly_wet_np${_np})
 endforeach()
+# The same drum with the viscous bridge force on (issue #16 item 3, physics/viscous_bridge.hpp:
+# eta = 0.01 Pa s, ten times water, cut-off 1 um), on 1, 2 and 3 ranks: the force reads the ghosts'
+# velocities, so it must give the same bits on every decomposition.
+set(_out ${CMAKE_BINARY_DIR}/invariance/drum_poly_wet_viscous)
+set(_viscous -- --set liquid.viscosity=0.01 --set liquid.viscous_min_separation=1e-6)
+add_test(NAME invariance_drum_poly_wet_viscous_np1 COMMAND ${_run} --np 1 --out ${_out}/np1 ${_viscous})
+set_tests_properties(invariance_drum_poly_wet_viscous_np1 PROPERTIES FIXTURES_SETUP invariance_drum_poly_wet_viscous
+                     PROCESSORS 1)
+list(APPEND _cli_tests invariance_drum_poly_wet_viscous_np1)
+foreach(_np 2 3)
+  add_test(NAME invariance_drum_poly_wet_viscous_np${_np}
+           COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1 ${_viscous})
+  set_tests_properties(invariance_drum_poly_wet_viscous_np${_np} PROPERTIES
+                       FIXTURES_REQUIRED invariance_drum_poly_wet_viscous PROCESSORS ${_np})
+  list(APPEND _cli_tests invariance_drum_poly_wet_viscous_np${_np})
+endforeach()
 # The axially periodic wet drum of MercuryDPM's RotatingDrumWet demo (issue #16 item 4,
 # drivers/cases/drum_periodic_wet.toml: 319 beads, no end plates, particles and bridges wrap
 # across y = +-width/2): 1 s (14 000 steps; settling, bridges at every contact, the first half
@@ -160,6 +176,23 @@ _cli_error_test(periodic_axis_type "'drum.periodic_axis' must be true or false"
 _cli_error_test(periodic_axis_too_narrow "drum.width = 0.0099 m, the period of drum.periodic_axis = true, is too short"
                 ${_cli_wetdem2} ${_cli_periodic_case} --out ${_cli_error_out}/periodic_axis_too_narrow
                 --set drum.width=0.0099 --set init.count=100)
+# the viscous bridge force (issue #16 item 3), on the polydisperse wet drum
+set(_cli_poly_case ${_cli_dir}/drum_poly_wet.toml)
+_cli_error_test(viscosity_negative "'liquid.viscosity' must be >= 0 (got -0.01)"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscosity_negative --set liquid.viscosity=-0.01)
+_cli_error_test(viscosity_type "'liquid.viscosity' must be a number"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscosity_type --set liquid.viscosity=thick)
+_cli_error_test(viscosity_without_cut_off "needs 'liquid.viscous_min_separation' > 0"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscosity_without_cut_off --set liquid.viscosity=0.01)
+_cli_error_test(viscous_cut_off_zero "'liquid.viscous_min_separation' must be > 0 (got 0)"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscous_cut_off_zero
+                --set liquid.viscosity=0.01 --set liquid.viscous_min_separation=0)
+_cli_error_test(viscous_cut_off_type "'liquid.viscous_min_separation' must be a number"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscous_cut_off_type
+                --set liquid.viscosity=0.01 --set "liquid.viscous_min_separation=[1e-6]")
+_cli_error_test(viscous_dt_too_large "x the viscous time"
+                ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscous_dt_too_large
+                --set liquid.viscosity=10 --set liquid.viscous_min_separation=1e-7)
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================

@@ -227,4 +227,15 @@ void set_velocity(drivers::Simulation& sim, GlobalId id, const Vec3& v)
     if (i >= 0) sim.particles().v[i] = v;
 }
 
+void move_particle(drivers::Simulation& sim, GlobalId id, const Vec3& x, const Vec3& v)
+{
+    const long i = owned_slot(sim, id);
+    if (i >= 0) {
+        sim.particles().x[i] = x;
+        sim.particles().v[i] = v;
+        sim.particles().force[i] = Vec3::Zero();
+    }
+    sim.request_rebuild();
+}
+
 }  // namespace wetdem::testing

@@ -73,6 +73,9 @@ double film_of(const drivers::Simulation& sim, GlobalId id);
 /// Sets the film (and optionally the velocity) of particle `id` on its owner (test set-ups).
 void set_film(drivers::Simulation& sim, GlobalId id, double film);
 void set_velocity(drivers::Simulation& sim, GlobalId id, const Vec3& v);
+/// Puts particle `id` at x with velocity v and no force (its owner), and asks for a rebuild at
+/// the next step so that the move is not refused. Call it on every rank.
+void move_particle(drivers::Simulation& sim, GlobalId id, const Vec3& x, const Vec3& v);
 
 /// 560 beads between two walls moving at -+3 m/s in x (periodic in x and y, no gravity): a
 /// shear flow that carries particles across rank boundaries; with liquid on if `wet`.
