@@ -2,11 +2,13 @@
 #include "drivers/run_outputs.hpp"
 
 #include "drivers/measures.hpp"
+#include "drivers/scenario.hpp"
 #include "drivers/series_columns.hpp"
 #include "drivers/step_count.hpp"
 #include "drivers/wall_clock.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/partition.hpp"
+#include "physics/wall_surface.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -139,11 +141,28 @@ void RunOutputs::observe()
     if (snapshot_due) write_snapshot(flow);
 }
 
+namespace {
+
+/// The walls drawn at the simulation's time (turned with the drum), as the snapshot keeps them.
+io::SnapshotWalls snapshot_walls(const Simulation& sim, const io::SimulationSpec& spec)
+{
+    const Domain box = make_domain(spec);
+    const physics::WallSurface surface = physics::triangulate_walls(sim.walls(), box.lo, box.hi, sim.wall_angle());
+    io::SnapshotWalls out;
+    out.vertices = surface.vertices;
+    for (const auto& t : surface.triangles) out.triangles.push_back({t[0], t[1], t[2]});
+    out.wall.assign(surface.wall.begin(), surface.wall.end());
+    return out;
+}
+
+}  // namespace
+
 void RunOutputs::write_snapshot(const ParticleFlow& flow)
 {
     const double t0 = wall_clock();
     const io::SimulationSpec& spec = plan_.spec;
-    const io::SnapshotInfo info{sim_.step(), sim_.time(), spec.time.dt, sim_.wall_angle(), spec.case_text};
+    const io::SnapshotInfo info{sim_.step(),       sim_.time(), spec.time.dt, sim_.wall_angle(), spec.case_text,
+                                snapshot_walls(sim_, spec)};
     const std::int64_t index = sim_.step() / snapshot_every_;
     snapshots_.write(index, sim_.particles(), Observer::snapshot_derived(flow), snapshot_contacts(sim_), info);
     cost_.snapshot_seconds += wall_clock() - t0;

@@ -112,6 +112,8 @@ public:
     /// The same of the particles now. Collective.
     [[nodiscard]] parallel::ParticleCensus current_census() const;
     [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
+    /// The analytic walls, in case order.
+    [[nodiscard]] const std::vector<physics::Wall>& walls() const noexcept { return walls_; }
     /// Drum rotation angle since it started to turn, rad (0 for a box).
     [[nodiscard]] double wall_angle() const noexcept { return drivers::drum_angle(spec_, time()); }
     /// Angular velocity of the drum at time t (zero while settling), rad/s.

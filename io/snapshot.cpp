@@ -136,6 +136,24 @@ void write_contacts(hid_t root, const std::vector<SnapshotContact>& c, const Row
                    "m^3", comm, status);
 }
 
+/// /walls, written by rank 0 (the other ranks take part with no rows). Collective.
+void write_walls(hid_t root, const SnapshotWalls& w, MPI_Comm comm, h5::H5Status& status)
+{
+    const bool writer = parallel::rank(comm) == 0;
+    const RowBlock vertex_rows{0, writer ? w.vertices.size() : 0, w.vertices.size()};
+    const RowBlock triangle_rows{0, writer ? w.triangles.size() : 0, w.triangles.size()};
+    h5::Handle g = h5::create_group(root, "walls", status);
+    std::vector<double> xyz(3 * w.vertices.size());
+    for (std::size_t k = 0; k < w.vertices.size(); ++k)
+        for (int d = 0; d < 3; ++d) xyz[3 * k + d] = w.vertices[k][d];
+    std::vector<std::int64_t> corners(3 * w.triangles.size());
+    for (std::size_t k = 0; k < w.triangles.size(); ++k)
+        for (int d = 0; d < 3; ++d) corners[3 * k + d] = w.triangles[k][d];
+    h5::write_rows(g.get(), "vertices", vertex_rows, {3}, xyz.data(), "m", comm, status);
+    h5::write_rows(g.get(), "triangles", triangle_rows, {3}, corners.data(), "", comm, status);
+    h5::write_rows(g.get(), "wall", triangle_rows, {}, w.wall.data(), "", comm, status);
+}
+
 void write_root_attributes(hid_t root, const SnapshotInfo& info, const RowBlock& prow, const RowBlock& crow, MPI_Comm comm,
                            h5::H5Status& status)
 {
@@ -152,6 +170,8 @@ void write_root_attributes(hid_t root, const SnapshotInfo& info, const RowBlock&
     h5::write_attribute(root, "particles", static_cast<std::uint64_t>(prow.total), status);
     h5::write_attribute(root, "contacts", static_cast<std::uint64_t>(crow.total), status);
     h5::write_attribute(root, "ranks", static_cast<std::int64_t>(parallel::size(comm)), status);
+    h5::write_attribute(root, "wall_vertices", static_cast<std::uint64_t>(info.walls.vertices.size()), status);
+    h5::write_attribute(root, "wall_triangles", static_cast<std::uint64_t>(info.walls.triangles.size()), status);
 }
 
 }  // namespace
@@ -169,13 +189,15 @@ SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& part
     h5::H5Status status;
     const std::uint64_t size_bound = prow.total * (sizeof(ParticleRow) + 2 * sizeof(std::int64_t)) +
                                      crow.total * (sizeof(SnapshotContact) + 2 * sizeof(std::int64_t)) +
-                                     info.case_text.size() + k_hdf5_metadata_allowance;
+                                     info.case_text.size() + info.walls.vertices.size() * sizeof(Vec3) +
+                                     info.walls.triangles.size() * 4 * sizeof(std::int64_t) + k_hdf5_metadata_allowance;
     h5::Handle file = h5::create_parallel_file(path, size_bound, comm, status);
     status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
 
     write_root_attributes(file.get(), info, prow, crow, comm, status);
     write_particles(file.get(), p, prow, comm, status);
     write_contacts(file.get(), c, crow, comm, status);
+    if (!info.walls.triangles.empty()) write_walls(file.get(), info.walls, comm, status);
     status.check(file.close(), "closing the file");
     status.agree(comm, "snapshot '" + path + "'");
     return {prow.total, crow.total};
@@ -205,8 +227,10 @@ void SnapshotSeries::write(std::int64_t index, const ParticleStore& particles, c
         // and an older frame whose file this one replaces (a restart with another interval)
         frames_.erase(std::remove_if(frames_.begin(), frames_.end(), [&name](const XdmfFrame& f) { return f.file == name; }),
                       frames_.end());
-        frames_.push_back({name, info.step, info.time, counts.particles});
+        frames_.push_back({name, info.step, info.time, counts.particles, info.walls.vertices.size(),
+                           info.walls.triangles.size()});
         error = write_xdmf(xdmf_path(), frames_);
+        if (error.empty() && !info.walls.triangles.empty()) error = write_walls_xdmf(walls_xdmf_path(), frames_);
     }
     broadcast_root_error(comm_, error);
 }

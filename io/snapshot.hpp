@@ -29,8 +29,12 @@
 //   /contacts/normal_force (M)    N, the pair force of the last step along the centre line
 //                                 (contact + damping + capillary; > 0 repulsive)
 //   /contacts/bridge_volume (M)   m^3 (0: dry)
+//   /walls/vertices        (V, 3) m, the walls at that time as triangles (turned with the drum)
+//   /walls/triangles       (T, 3) int64, vertex ids       /walls/wall (T) int64, the wall of each
+//                          (root attributes wall_vertices = V, wall_triangles = T; no /walls when T = 0)
 // snapshots.xmf shows every /particles dataset but vertex and position (the connectivity and
-// the geometry) as an attribute of the points (io/xdmf.cpp).
+// the geometry) as an attribute of the points; walls.xmf the wall grid over time, with "wall"
+// per triangle and "position" per vertex (io/xdmf.cpp).
 // A store field joins the snapshots, as a dataset and as an XDMF attribute, by taking in_snapshot
 // on its line of core/particle_fields.hpp.
 #include "core/particle_store.hpp"
@@ -39,6 +43,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -62,16 +67,25 @@ struct SnapshotContact {
     double bridge_volume = 0.0;
 };
 
-/// Run-level attributes of a snapshot.
+/// The walls as triangles at the snapshot's time (physics/wall_surface.hpp draws them).
+struct SnapshotWalls {
+    std::vector<Vec3> vertices;                          ///< m
+    std::vector<std::array<std::int64_t, 3>> triangles;  ///< vertex ids
+    std::vector<std::int64_t> wall;                      ///< per triangle, the wall it belongs to
+};
+
+/// Run-level attributes of a snapshot, and its walls.
 struct SnapshotInfo {
     std::int64_t step = 0;
     double time = 0.0;
     double dt = 0.0;
     double wall_angle = 0.0;
     std::string case_text;
+    SnapshotWalls walls;
 };
 
-inline constexpr std::int64_t k_snapshot_format_version = 2;  ///< 2: flow fields and bridges added
+/// 2: flow fields and bridges added; 3: the wall grid (/walls)
+inline constexpr std::int64_t k_snapshot_format_version = 3;
 
 /// Writes one snapshot file collectively: the owned particles of `particles` (ghosts are left
 /// out) with `derived` (its rows: those particles), and `contacts`. Returns the global particle
@@ -99,6 +113,7 @@ public:
     [[nodiscard]] const std::vector<XdmfFrame>& frames() const noexcept { return frames_; }
     [[nodiscard]] static std::string file_name(std::int64_t index);
     [[nodiscard]] std::string xdmf_path() const { return dir_ + "/snapshots.xmf"; }
+    [[nodiscard]] std::string walls_xdmf_path() const { return dir_ + "/walls.xmf"; }
 
 private:
     MPI_Comm comm_;

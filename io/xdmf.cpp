@@ -66,10 +66,32 @@ std::string dims(std::uint64_t n, int components)
     return components == 1 ? std::to_string(n) : std::to_string(n) + " " + std::to_string(components);
 }
 
+std::string data_item(const std::string& file, const char* path, std::uint64_t rows, int components,
+                      const char* number)
+{
+    return std::string("<DataItem Dimensions=\"") + dims(rows, components) + "\" NumberType=\"" + number +
+           "\" Precision=\"8\" Format=\"HDF\">" + file + ":" + path + "</DataItem>";
+}
+
 std::string data_item(const XdmfFrame& f, const char* dataset, int components, const char* number)
 {
-    return std::string("<DataItem Dimensions=\"") + dims(f.particles, components) + "\" NumberType=\"" + number +
-           "\" Precision=\"8\" Format=\"HDF\">" + f.file + ":/particles/" + dataset + "</DataItem>";
+    return data_item(f.file, (std::string("/particles/") + dataset).c_str(), f.particles, components, number);
+}
+
+std::string text_to_file(const std::string& path, const std::string& text)
+{
+    const std::string tmp = path + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    const int write_errno = errno;
+    const bool closed = std::fclose(f) == 0;
+    if (!written || !closed) {
+        std::remove(tmp.c_str());
+        return "cannot write '" + tmp + "': " + std::strerror(written ? errno : write_errno);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    return "";
 }
 
 std::string number_text(double x)
@@ -113,21 +135,46 @@ std::string xdmf_text(const std::vector<XdmfFrame>& frames)
     return x;
 }
 
+std::string walls_xdmf_text(const std::vector<XdmfFrame>& frames)
+{
+    std::string x;
+    x += "<?xml version=\"1.0\" ?>\n";
+    x += "<!-- wetdem walls over time: open this file in ParaView (Xdmf3 reader) together with snapshots.xmf -->\n";
+    x += "<Xdmf Version=\"3.0\">\n";
+    x += "  <Domain>\n";
+    x += "    <Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const XdmfFrame& f : frames) {
+        if (f.wall_triangles == 0) continue;
+        x += "      <Grid Name=\"walls_" + std::to_string(f.step) + "\" GridType=\"Uniform\">\n";
+        x += "        <Time Value=\"" + number_text(f.time) + "\"/>\n";
+        x += "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + std::to_string(f.wall_triangles) + "\">\n";
+        x += "          " + data_item(f.file, "/walls/triangles", f.wall_triangles, 3, "Int") + "\n";
+        x += "        </Topology>\n";
+        x += "        <Geometry GeometryType=\"XYZ\">\n";
+        x += "          " + data_item(f.file, "/walls/vertices", f.wall_vertices, 3, "Float") + "\n";
+        x += "        </Geometry>\n";
+        x += "        <Attribute Name=\"wall\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
+        x += "          " + data_item(f.file, "/walls/wall", f.wall_triangles, 1, "Int") + "\n";
+        x += "        </Attribute>\n";
+        x += "        <Attribute Name=\"position\" AttributeType=\"Vector\" Center=\"Node\">\n";
+        x += "          " + data_item(f.file, "/walls/vertices", f.wall_vertices, 3, "Float") + "\n";
+        x += "        </Attribute>\n";
+        x += "      </Grid>\n";
+    }
+    x += "    </Grid>\n";
+    x += "  </Domain>\n";
+    x += "</Xdmf>\n";
+    return x;
+}
+
 std::string write_xdmf(const std::string& path, const std::vector<XdmfFrame>& frames)
 {
-    const std::string text = xdmf_text(frames);
-    const std::string tmp = path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
-    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-    const int write_errno = errno;
-    const bool closed = std::fclose(f) == 0;
-    if (!written || !closed) {
-        std::remove(tmp.c_str());
-        return "cannot write '" + tmp + "': " + std::strerror(written ? errno : write_errno);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
-    return "";
+    return text_to_file(path, xdmf_text(frames));
+}
+
+std::string write_walls_xdmf(const std::string& path, const std::vector<XdmfFrame>& frames)
+{
+    return text_to_file(path, walls_xdmf_text(frames));
 }
 
 std::vector<XdmfFrame> scan_snapshot_frames(const std::string& dir, std::int64_t max_step)
@@ -147,7 +194,10 @@ std::vector<XdmfFrame> scan_snapshot_frames(const std::string& dir, std::int64_t
         const auto n = h5::read_uint_attribute(file.get(), "particles");
         const auto creator = h5::read_string_attribute(file.get(), "creator");
         if (!step || !time || !n || !creator || *creator != "wetdem" || *step > max_step) continue;
-        frames.push_back({name, *step, *time, *n});
+        // snapshots before format 3 have no wall grid
+        const auto wall_vertices = h5::read_uint_attribute(file.get(), "wall_vertices");
+        const auto wall_triangles = h5::read_uint_attribute(file.get(), "wall_triangles");
+        frames.push_back({name, *step, *time, *n, wall_vertices.value_or(0), wall_triangles.value_or(0)});
     }
     std::sort(frames.begin(), frames.end(), [](const XdmfFrame& a, const XdmfFrame& b) { return a.step < b.step; });
     return frames;

@@ -67,6 +67,35 @@ with meshio.xdmf.TimeSeriesReader(path) as reader:
     expected = [k * every * dt for k in range(7)]
     assert np.allclose(times, expected, rtol=1e-12, atol=0), (times, expected)
     print("meshio: times", times)
+
+# the walls (issue #17 item 6): walls.xmf beside it, a triangle grid per frame that turns with the drum
+import os
+import h5py
+walls = os.path.join(os.path.dirname(path), "walls.xmf")
+with meshio.xdmf.TimeSeriesReader(walls) as reader:
+    points, cells = reader.read_points_cells()
+    assert [c.type for c in cells] == ["triangle"], cells
+    assert reader.num_steps == 7, f"walls: {reader.num_steps} frames, expected 7"
+    first = None
+    moved = 0.0
+    for k in range(reader.num_steps):
+        t, point_data, cell_data = reader.read_data(k)
+        assert abs(t - expected[k]) <= 1e-12 * max(expected[k], 1e-300), (t, expected[k])
+        assert sorted(set(cell_data["wall"][0].tolist())) == [0, 1, 2], "shell and two end plates expected"
+        xyz = point_data["position"]
+        with h5py.File(os.path.join(os.path.dirname(path), f"snapshot_{k:06d}.h5"), "r") as h5:
+            angle = float(h5.attrs["wall_angle"])
+        if first is None:
+            first, first_angle = xyz, angle
+            assert np.allclose(xyz, points, rtol=0, atol=1e-15), "frame 0 geometry differs from its position attribute"
+            continue
+        a = angle - first_angle   # turned about +y since the first frame
+        c, s = np.cos(a), np.sin(a)
+        turned = np.column_stack([c * first[:, 0] + s * first[:, 2], first[:, 1], -s * first[:, 0] + c * first[:, 2]])
+        assert np.allclose(xyz, turned, rtol=0, atol=1e-12), f"frame {k}: the walls are not turned by {a} rad"
+        moved = max(moved, float(np.max(np.linalg.norm(xyz - first, axis=1))))
+    assert moved > 1e-5, f"the walls moved by {moved} m only: the drum does not turn in this case"
+    print(f"meshio: walls.xmf {reader.num_steps} frames of {len(points)} vertices, turned up to {moved:.3g} m")
 EOF
 echo "restart_snapshots_meshio.sh: OK: 7 frames over a restart ($np -> $np2 ranks) read back with meshio"
 exit 0
