@@ -25,6 +25,9 @@ namespace wetdem {
 
 using WallHistorySet = std::array<WallHistory, k_max_walls>;  ///< one history per wall, in wall order
 
+/// Largest number of particle species ([[species]] tables); the `species` field holds 0 .. k_max_species - 1.
+inline constexpr std::size_t k_max_species = 64;
+
 /// Where a field travels or is saved.
 enum FieldPolicy : std::uint32_t {
     on_ghost_create = 1u << 0,
@@ -32,10 +35,14 @@ enum FieldPolicy : std::uint32_t {
     on_migrate = 1u << 2,
     in_checkpoint = 1u << 3,
     in_snapshot = 1u << 4,
+    /// written to checkpoints, snapshots and final.csv only by a run with [[species]] tables
+    /// (io/species_spec.hpp); a file without it reads as 0 (species 0). A run of one species
+    /// writes the files it wrote before species existed, byte for byte.
+    with_species_only = 1u << 5,
 };
 
 /// What a value read from a file must be (besides finite, which every value must be).
-enum class FieldCheck { finite, positive, non_negative, wall_histories };
+enum class FieldCheck { finite, positive, non_negative, wall_histories, species_index };
 
 // clang-format off
 #define WETDEM_PARTICLE_FIELDS(X) \
@@ -47,12 +54,15 @@ enum class FieldCheck { finite, positive, non_negative, wall_histories };
     X(double,          radius,        "radius",            "m",       on_ghost_create | on_migrate | in_checkpoint | in_snapshot,                    "radius",    positive)           \
     X(double,          mass,          "mass",              "kg",      on_ghost_create | on_migrate | in_checkpoint,                                  "",          positive)           \
     X(double,          inertia,       "inertia",           "kg m^2",  on_ghost_create | on_migrate | in_checkpoint,                                  "",          positive)           \
+    X(std::uint8_t,    species,       "species",           "",        on_ghost_create | on_migrate | in_checkpoint | in_snapshot | with_species_only, "species", species_index) \
     X(double,          film,          "film",              "m^3",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "film",      non_negative)       \
     X(WallHistorySet,  wall_history,  "wall_history",      "",        on_migrate | in_checkpoint,                                                    "",          wall_histories)     \
     X(Vec3,            force,         "force",             "N",       in_checkpoint | in_snapshot,                                                   "",          finite)             \
     X(Vec3,            torque,        "torque",            "N m",     in_checkpoint,                                                                 "",          finite)             \
     X(Vec3,            x_at_build,    "x_at_build",        "m",       in_checkpoint,                                                                 "",          finite)
 // clang-format on
+// species is the index of the particle's [[species]] table (0 for a case without them); the pair
+// and wall parameters are looked up by it (physics/species_pairs.hpp).
 // force and torque are recomputed every step on owned particles; a checkpoint keeps them because
 // the first half-kick after a restart uses the forces of the last step. x_at_build is the position
 // at the last neighbour-list build (set by the rebuild); a restart rebuilds at the same steps.

@@ -27,7 +27,7 @@ void ParticleStore::resize_all(std::size_t n)
 }
 
 std::size_t ParticleStore::add_owned(GlobalId id, const Vec3& pos, const Vec3& vel, const Vec3& w,
-                                     double r, double m, double I, double film_volume)
+                                     double r, double m, double I, double film_volume, std::uint8_t species_index)
 {
     if (num_ghost() != 0) throw std::logic_error("ParticleStore::add_owned: ghosts present");
     const std::size_t i = size();
@@ -40,6 +40,7 @@ std::size_t ParticleStore::add_owned(GlobalId id, const Vec3& pos, const Vec3& v
     mass[i] = m;
     inertia[i] = I;
     film[i] = film_volume;
+    species[i] = species_index;
     num_owned_ = i + 1;
     return i;
 }

@@ -43,7 +43,7 @@ public:
 
     /// Appends an owned particle (every other field zero). \pre there are no ghosts.
     std::size_t add_owned(GlobalId id, const Vec3& pos, const Vec3& vel, const Vec3& w, double r,
-                          double m, double I, double film_volume = 0.0);
+                          double m, double I, double film_volume = 0.0, std::uint8_t species_index = 0);
 
     /// Makes n owned particles of zero fields (to be filled field by field, e.g. by a reader).
     /// \pre there are no ghosts

@@ -1,6 +1,7 @@
 #include "drivers/contact_model.hpp"
 
 #include "core/solid_sphere.hpp"
+#include "drivers/species_model.hpp"
 #include "io/errors.hpp"
 #include "io/size_distribution.hpp"
 
@@ -26,12 +27,13 @@ physics::Material to_material(const io::MaterialSpec& m)
 
 ContactModel make_contact_model(const io::SimulationSpec& spec)
 {
+    if (!spec.species.empty()) return make_species_contact_model(spec);
     const physics::Material particle = to_material(spec.particle.material), wall = to_material(spec.wall);
     try {
         if (spec.contact_model == io::ContactModel::HertzMindlin) {
             return ContactModelOf<physics::HertzMindlin>{
-                physics::make_params(particle, particle),
-                physics::make_params(particle, wall, physics::PairKind::particle_wall)};
+                physics::single_species(physics::make_params(particle, particle)),
+                {physics::make_params(particle, wall, physics::PairKind::particle_wall)}};
         }
         // The linear law's collision time refers to two particles of the case's reference radius
         // (the number-mean radius, io/size_distribution.hpp; m* = m/2) and, for walls, to one
@@ -39,8 +41,8 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
         const double r = io::reference_radius(spec);
         const double m = solid_sphere_mass(spec.particle.density, r);
         return ContactModelOf<physics::LinearSpringDashpot>{
-            physics::make_params(particle, particle, 0.5 * m),
-            physics::make_params(particle, wall, m, physics::PairKind::particle_wall)};
+            physics::single_species(physics::make_params(particle, particle, 0.5 * m)),
+            {physics::make_params(particle, wall, m, physics::PairKind::particle_wall)}};
     } catch (const std::invalid_argument& e) {
         throw io::CaseError(std::string("contact: ") + e.what());
     }

@@ -6,23 +6,26 @@
 #include "physics/hertz_mindlin.hpp"
 #include "physics/linear_spring_dashpot.hpp"
 #include "physics/liquid_bridge.hpp"
+#include "physics/species_pairs.hpp"
 #include "physics/wall_bridges.hpp"
 
 #include <optional>
 #include <variant>
+#include <vector>
 
 namespace wetdem::drivers {
 
 template <class L>
 struct ContactModelOf {
     using Law = L;
-    typename L::Params particle;  ///< particle-particle
-    typename L::Params wall;      ///< particle-wall
+    physics::SpeciesPairTable<typename L::Params> particle;  ///< particle-particle, per species pair
+    std::vector<typename L::Params> wall;                     ///< particle-wall, per species
 };
 
 using ContactModel = std::variant<ContactModelOf<physics::HertzMindlin>, ContactModelOf<physics::LinearSpringDashpot>>;
 
-/// Physics parameters of the case's law for particle pairs and particle-wall pairs.
+/// Physics parameters of the case's law for particle pairs and particle-wall pairs: one species
+/// (tables of one) without [[species]] tables, else drivers/species_model.hpp.
 [[nodiscard]] ContactModel make_contact_model(const io::SimulationSpec& spec);
 
 /// The particle-particle bridge model of a wet case ([liquid] enabled), none for a dry one.

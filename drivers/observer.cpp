@@ -1,10 +1,13 @@
 #include "drivers/observer.hpp"
 
+#include "io/species_mixture.hpp"
+
 #include "drivers/measures.hpp"
 #include "drivers/step_count.hpp"
 
 #include "io/maps_file.hpp"
 #include "io/size_distribution.hpp"
+#include "io/species_mixture.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/nearby_copies.hpp"
 #include "physics/granular_temperature.hpp"
@@ -33,7 +36,7 @@ Observer::Observer(const Simulation& sim)
     if (spec.scenario != io::Scenario::Drum) return;
     const double bin = physics::angle_bin_size(o.bin_size, io::reference_radius(spec));  // 0: one mean diameter
     section_ = physics::CrossSection::for_drum(spec.drum.radius, spec.drum.width, bin);
-    maps_.emplace(*section_);
+    maps_.emplace(*section_, io::species_count(spec));
 }
 
 double Observer::angle_of_repose(const Simulation& sim) const
@@ -101,6 +104,7 @@ void Observer::sample_maps(const Simulation& sim, const ParticleFlow& flow)
         p.temperature = flow.temperature[i];
         p.liquid = flow.liquid.liquid[i];
         p.bridges = flow.liquid.bridges[i];
+        p.species = s.species[i];
         maps_->add(p);
     }
     maps_->end_sample();
@@ -110,7 +114,7 @@ physics::CrossSectionMaps Observer::averaged_maps(MPI_Comm comm) const
 {
     std::vector<std::int64_t> sums = maps_->sums();
     parallel::allreduce(sums, parallel::Op::Sum, comm);
-    return physics::average_maps(sums, maps_->samples(), *section_);
+    return physics::average_maps(sums, maps_->samples(), *section_, maps_->species());
 }
 
 void Observer::write_maps(const Simulation& sim, const std::string& path) const
@@ -135,6 +139,10 @@ void Observer::write_maps(const Simulation& sim, const std::string& path) const
         {"liquid_per_volume", "m^3/m^3", m.liquid_per_volume},
         {"bridges_per_particle", "", m.bridges_per_particle},
     };
+    for (std::size_t k = 0; k < m.species_solid_fraction.size(); ++k) {
+        file.fields.push_back({"solid_fraction_species_" + std::to_string(k), "", m.species_solid_fraction[k]});
+        file.species_names.push_back(sim.spec().species[k].name);
+    }
     const physics::SurfacePoints surface = physics::free_surface_points(m.solid_fraction, c);
     const physics::SurfaceFit fit = physics::fit_surface_points(surface);
     file.surface_x = surface.x;

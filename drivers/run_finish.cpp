@@ -50,7 +50,7 @@ void finish_run(const std::string& out_dir, bool profile, const RunPlan& plan, c
                 const Observer& observer, const RunOutputs& outputs, const LoopResult& loop)
 {
     const MPI_Comm comm = sim.comm();
-    io::write_final_csv(sim.particles(), liquid_per_particle(sim).own, comm, out_dir + "/final.csv");
+    io::write_final_csv(sim.particles(), liquid_per_particle(sim).own, comm, out_dir + "/final.csv", !sim.spec().species.empty());
     const std::int64_t steps_run = sim.step() - loop.start_step;
     RunFigures figures;
     figures.total_particles = outputs.total_particles();

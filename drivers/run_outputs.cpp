@@ -143,7 +143,7 @@ void RunOutputs::write_snapshot(const ParticleFlow& flow)
 {
     const double t0 = wall_clock();
     const io::SimulationSpec& spec = plan_.spec;
-    const io::SnapshotInfo info{sim_.step(), sim_.time(), spec.time.dt, sim_.wall_angle(), spec.case_text};
+    const io::SnapshotInfo info{sim_.step(), sim_.time(), spec.time.dt, sim_.wall_angle(), spec.case_text, !spec.species.empty()};
     const std::int64_t index = sim_.step() / snapshot_every_;
     snapshots_.write(index, sim_.particles(), Observer::snapshot_derived(flow), snapshot_contacts(sim_), info);
     cost_.snapshot_seconds += wall_clock() - t0;

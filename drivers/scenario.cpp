@@ -4,6 +4,7 @@
 #include "io/case_file.hpp"
 #include "io/errors.hpp"
 #include "io/size_distribution.hpp"
+#include "io/species_mixture.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,13 +22,13 @@ constexpr double k_max_initial_wall_overlap = 0.1;
 
 /// N = fill x V_container x packing / E[V], E[V] the mean bead volume of the radius distribution
 /// (from its moments, not from the drawn beads), or init.count when it is > 0.
-std::int64_t particle_count(const io::SimulationSpec& spec, const RadiusDistribution& radii)
+std::int64_t particle_count(const io::SimulationSpec& spec, double mean_volume)
 {
     if (spec.init.count > 0) return spec.init.count;
     const double solid = spec.scenario == io::Scenario::Drum
                              ? spec.init.fill_fraction * k_pi * spec.drum.radius * spec.drum.radius * spec.drum.width
                              : spec.init.fill_fraction * (spec.box.hi - spec.box.lo).prod();
-    return std::llround(solid * spec.init.packing_fraction / radii.mean_volume());
+    return std::llround(solid * spec.init.packing_fraction / mean_volume);
 }
 
 /// Sites spaced s along [lo, hi), `pad` from each end: how many, and the first one. A periodic
@@ -107,6 +108,21 @@ void check_inside(const io::SimulationSpec& spec, const io::ParticleRecord& p)
     }
 }
 
+/// Refuses a particle (of a CSV file) of a species the case has not, or with liquid in a species
+/// that takes no part in bridges.
+void check_species(const io::SimulationSpec& spec, const io::ParticleRecord& p)
+{
+    const std::size_t n = io::species_count(spec);
+    if (p.species >= n)
+        throw io::CaseError("particle " + std::to_string(p.id) + " is of species " + std::to_string(p.species) +
+                            ", but the case has " + std::to_string(n) + " species (species 0 to " + std::to_string(n - 1) +
+                            ", the [[species]] tables in order)");
+    if (!spec.species.empty() && !spec.species[p.species].bridges && p.has_film && p.film > 0.0)
+        throw io::CaseError("particle " + std::to_string(p.id) + " of species '" + spec.species[p.species].name +
+                            "' (bridges = false) holds liquid (" + std::to_string(p.film) +
+                            " m^3) in the CSV file: a species without bridges holds none");
+}
+
 /// Refuses two beads that overlap by more than k_max_initial_overlap of the smaller radius,
 /// naming the deepest pair (the same on every rank: every rank checks the whole list).
 void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles)
@@ -164,7 +180,7 @@ void check_overlaps(const io::SimulationSpec& spec, const std::vector<io::Partic
 Domain make_domain(const io::SimulationSpec& spec)
 {
     if (spec.scenario == io::Scenario::Box) return {spec.box.lo, spec.box.hi, spec.box.periodic};
-    const double pad = io::radius_distribution(spec).max_radius();
+    const double pad = io::mixture_sizes(spec).max_radius;
     const bool periodic = spec.drum.periodic_axis;  // exactly one period along y, no padding
     const Vec3 half(spec.drum.radius + pad, 0.5 * spec.drum.width + (periodic ? 0.0 : pad), spec.drum.radius + pad);
     return {-half, half, {{false, periodic, false}}};
@@ -213,13 +229,17 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
     } else {
         if (2.0 * spec.init.jitter > spec.init.lattice_gap)
             throw io::CaseError("init.jitter must be at most half of init.lattice_gap, or lattice neighbours overlap");
-        const RadiusDistribution radii = io::radius_distribution(spec);
-        const std::int64_t n = particle_count(spec, radii);
-        const std::vector<Vec3> sites = lattice_sites(spec, radii.max_radius());
+        // one species: its radius law; several: each bead's species, then its radius from that
+        // species' law (io/species_mixture.hpp), both keyed by (seed, id)
+        const std::vector<RadiusDistribution> radii = io::species_radii(spec);
+        const std::vector<double> shares = io::species_number_shares(spec);
+        const io::MixtureSizes sizes = io::mixture_sizes(spec);
+        const std::int64_t n = particle_count(spec, sizes.mean_volume);
+        const std::vector<Vec3> sites = lattice_sites(spec, sizes.max_radius);
         if (n > static_cast<std::int64_t>(sites.size())) {
             std::ostringstream msg;
             msg << "init.count: " << n << " particles do not fit the " << sites.size()
-                << " lattice sites of the container (spacing 2 x " << radii.max_radius() << " m + init.lattice_gap)";
+                << " lattice sites of the container (spacing 2 x " << sizes.max_radius << " m + init.lattice_gap)";
             throw io::CaseError(msg.str());
         }
         particles.resize(static_cast<std::size_t>(n));
@@ -229,11 +249,13 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
             p.x = sites[k] + spec.init.jitter * keyed_uniform_vec(spec.init.seed, p.id, 0);
             p.v = spec.init.speed * keyed_uniform_vec(spec.init.seed, p.id, 1);
             p.omega = Vec3::Zero();
-            p.radius = keyed_radius(radii, spec.init.seed, p.id);
+            p.species = radii.size() == 1 ? 0 : io::keyed_species(shares, spec.init.seed, p.id);
+            p.radius = keyed_radius(radii[p.species], spec.init.seed, p.id);
             p.film = 0.0;
             p.has_film = false;
         }
     }
+    for (const auto& p : particles) check_species(spec, p);
     for (const auto& p : particles) check_inside(spec, p);
     check_overlaps(spec, particles);
     return particles;
@@ -248,7 +270,7 @@ double max_radius(const std::vector<io::ParticleRecord>& particles)
 
 double grid_radius(const io::SimulationSpec& spec, double largest_bead)
 {
-    return std::max(largest_bead, io::radius_distribution(spec).max_radius());
+    return std::max(largest_bead, io::mixture_sizes(spec).max_radius);
 }
 
 Vec3 drum_angular_velocity(const io::SimulationSpec& spec, double t) noexcept

@@ -5,6 +5,7 @@
 #include "core/solid_sphere.hpp"
 #include "drivers/measures.hpp"
 #include "drivers/scenario.hpp"
+#include "drivers/species_model.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
 #include "parallel/partition.hpp"
@@ -24,6 +25,7 @@ Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::Par
     : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), liquid_(make_liquid_model(spec)),
       wall_bridges_(make_wall_bridge_model(spec, liquid_)), walls_(make_walls(spec))
 {
+    set_up_species();
     initialise(particles);
 }
 
@@ -31,7 +33,15 @@ Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState
     : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), liquid_(make_liquid_model(spec)),
       wall_bridges_(make_wall_bridge_model(spec, liquid_)), walls_(make_walls(spec))
 {
+    set_up_species();
     restore(state);
+}
+
+void Simulation::set_up_species()
+{
+    if (liquid_) liquid_pairs_ = make_species_liquid_model(spec_, *liquid_);
+    liquid_step_.species_bridges.clear();
+    for (const io::SpeciesSpec& sp : spec_.species) liquid_step_.species_bridges.push_back(sp.bridges ? 1 : 0);
 }
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
@@ -45,14 +55,23 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     for (std::size_t k = me; k < particles.size(); k += n_ranks) ++counts[grid_.cell_of(grid_.wrap(particles[k].x))];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
 
-    const double density = spec_.particle.density;
+    // per species (one without [[species]] tables: [particle] and [liquid]): density and film
+    std::vector<double> density{spec_.particle.density}, film_fraction{spec_.liquid.initial_film_fraction};
+    if (!spec_.species.empty()) {
+        density.clear();
+        film_fraction.clear();
+        for (const io::SpeciesSpec& sp : spec_.species) {
+            density.push_back(sp.particle.density);
+            film_fraction.push_back(sp.bridges ? sp.initial_film_fraction : 0.0);
+        }
+    }
     for (const auto& p : particles) {
         const Vec3 x = grid_.wrap(p.x);
         if (cell_owner_[grid_.cell_of(x)] != me) continue;
         const double volume = sphere_volume(p.radius);
-        const double m = solid_sphere_mass(density, p.radius);
-        const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : spec_.liquid.initial_film_fraction * volume);
-        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, solid_sphere_inertia(m, p.radius), film);
+        const double m = solid_sphere_mass(density[p.species], p.radius);
+        const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : film_fraction[p.species] * volume);
+        store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, solid_sphere_inertia(m, p.radius), film, p.species);
     }
     census_ = parallel::take_census(store_, comm_);
     rebuild(false);
@@ -71,9 +90,12 @@ void Simulation::set_up_grid(double r_max)
     // largest bridge). The cells, and with them the halo, reach that far, so a bridged
     // partner is always present; new bridges form only on contact, which the skin covers.
     margin_ = spec_.neighbor.skin;
-    const double bridge_reach =
-        liquid_ ? physics::rupture_distance(*liquid_, physics::bridge_max_volume(*liquid_, physics::bridge_radius(r_max, r_max)))
-                : 0.0;
+    // (the largest over the species pairs: their contact angles set the rupture distance)
+    double bridge_reach = 0.0;
+    if (liquid_)
+        for (const physics::LiquidBridgeParams& pair : liquid_pairs_.values)
+            bridge_reach = std::max(bridge_reach, physics::rupture_distance(pair, physics::bridge_max_volume(
+                                                                                      pair, physics::bridge_radius(r_max, r_max))));
     grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach, r_max);
 }
 
@@ -147,7 +169,7 @@ void Simulation::compute_forces()
     std::visit(
         [this](const auto& model) {
             using Law = typename std::decay_t<decltype(model)>::Law;
-            physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &*liquid_ : nullptr, dt_,
+            physics::evaluate_pairs<Law>(store_, list_, grid_, model.particle, liquid_ ? &liquid_pairs_ : nullptr, dt_,
                                          contacts_.histories(), pair_results_, events_, [this] {
                                              timer_.mark(Phase::Pairs);
                                              halo_.finish_update(store_);

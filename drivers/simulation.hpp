@@ -126,6 +126,12 @@ public:
     static constexpr double k_max_liquid_drift = 1e-12;
     [[nodiscard]] bool wet() const noexcept { return liquid_.has_value(); }
     [[nodiscard]] const std::optional<physics::LiquidBridgeParams>& liquid_params() const noexcept { return liquid_; }
+    /// The bridge parameters per species pair (physics/species_pairs.hpp; one entry, liquid_params(),
+    /// without [[species]] tables). \pre wet()
+    [[nodiscard]] const physics::SpeciesPairTable<physics::LiquidBridgeParams>& liquid_pair_params() const noexcept
+    {
+        return liquid_pairs_;
+    }
 
     // ---- read-only views of the state, for drivers/measures.hpp and the observer ----
     [[nodiscard]] const NeighborList& neighbor_list() const noexcept { return list_; }
@@ -147,6 +153,7 @@ public:
 
 private:
     void set_up_grid(double r_max);
+    void set_up_species();
     void initialise(const std::vector<io::ParticleRecord>& particles);
     void restore(const io::CheckpointState& state);
     void rebuild(bool repartition);
@@ -173,6 +180,7 @@ private:
     physics::PairResults pair_results_;
     physics::StateBatch wall_batch_;  // scratch of add_wall_forces
     std::optional<physics::LiquidBridgeParams> liquid_;
+    physics::SpeciesPairTable<physics::LiquidBridgeParams> liquid_pairs_;  // per species pair (wet runs)
     std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::BridgeEvent> events_;
     physics::LiquidStep liquid_step_;

@@ -4,6 +4,7 @@
 // its contact rows from drivers/measures.hpp. The time step itself is in drivers/simulation.cpp.
 #include "drivers/simulation.hpp"
 
+#include "io/species_mixture.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
 #include "parallel/partition.hpp"
@@ -39,8 +40,14 @@ void Simulation::restore(const io::CheckpointState& state)
     for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
 
-    // 2. this rank's slab as owned particles, every field as saved
+    // 2. this rank's slab as owned particles, every field as saved (species of the case's)
     store_ = in;
+    const std::size_t n_species = io::species_count(spec_);
+    std::uint64_t bad_species = 0;
+    for (const std::uint8_t k : in.species) bad_species = std::max<std::uint64_t>(bad_species, k >= n_species ? k + 1u : 0u);
+    if (const auto worst = parallel::allreduce(static_cast<unsigned long long>(bad_species), parallel::Op::Max, comm_); worst > 0)
+        throw io::CaseError("the checkpoint holds particles of species " + std::to_string(worst - 1) + ", but the case has " +
+                            std::to_string(n_species) + " species");
 
     // 3. every contact to the rank(s) whose slab holds one of its particles. The slabs are
     //    consecutive runs of the id order: the first id of each slab locates a particle.
@@ -118,6 +125,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.case_text = spec_.case_text;
     out.case_dir = spec_.case_dir;
     out.walls = static_cast<int>(walls_.size());
+    out.with_species = !spec_.species.empty();
     const RunCounts moved = total_migrations();
     out.migrations = moved.migrations;
     out.rebalance_migrations = moved.rebalance_migrations;

@@ -4,6 +4,7 @@
 #include "io/case_keys.hpp"
 #include "io/case_reader.hpp"
 #include "io/size_distribution.hpp"
+#include "io/species_tables.hpp"
 
 #include <toml.hpp>
 
@@ -117,6 +118,7 @@ void collect_unknown(const TomlValue& table, const std::string& prefix, const Kn
     for (const auto& [name, value] : table.as_table()) {
         const std::string key = prefix.empty() ? name : prefix + "." + name;
         if (known.leaves.count(key) != 0) continue;  // its type is checked when it is applied
+        if (prefix.empty() && is_table_array_key(name)) continue;  // io/species_tables.cpp checks them
         if (known.tables.count(key) != 0) {
             if (value.is_table()) collect_unknown(value, key, known, problems);
             else problems.push_back({&value, "'" + key + "' must be a table (got " + type_phrase(value) + ")"});
@@ -222,15 +224,17 @@ void apply_override(TomlValue& root, const std::string& text)
     });
     if (eq == std::string::npos || bad_key) throw CaseError(origin + ": expected key=value with a dotted key, e.g. drum.rpm=45");
     const std::string raw = trim(text.substr(eq + 1));
+    const bool table_array = is_table_array_key(parts.front());
 
     // String keys take bare words; anything that is not one TOML value is kept as a string, so that a
     // number key given "abc" is refused with the usual type message.
     const KeyEntry* entry = find_entry(key);
-    const bool string_key = entry != nullptr && entry->kind == Kind::String;
+    const bool string_key = table_array ? table_key_takes_string(parts) : entry != nullptr && entry->kind == Kind::String;
     const bool already_quoted = !raw.empty() && (raw.front() == '"' || raw.front() == '\'');
     TomlValue value;
     if ((string_key && !already_quoted) || !parse_single_value(raw, origin, value))
         if (!parse_single_value(toml_string(raw), origin, value)) throw CaseError(origin + ": cannot read the value");
+    if (table_array) return apply_table_override(root, parts, value, origin);
 
     TomlValue* at = &root;
     std::string walked;
@@ -403,16 +407,25 @@ void check_radius_distribution(const SimulationSpec& s, const TomlValue& root, c
     }
 }
 
+/// The checks of one species' case (the whole case without [[species]] tables): its radius law,
+/// its linear-law material and the time step for its beads.
+void check_species_case(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
+{
+    check_radius_distribution(s, root, reader);
+    if (s.contact_model == ContactModel::LinearSpringDashpot) check_linear_material(s.particle.material, "particle", root, reader);
+    check_time_step(s, root, reader);
+}
+
 void check_cross_keys(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
 {
     check_box(s, root, reader);
-    check_radius_distribution(s, root, reader);
+    if (s.species.empty()) check_radius_distribution(s, root, reader);  // else each species', as its table is read
     check_init(s, root, reader);
     if (s.contact_model == ContactModel::LinearSpringDashpot) {
-        check_linear_material(s.particle.material, "particle", root, reader);
+        if (s.species.empty()) check_linear_material(s.particle.material, "particle", root, reader);
         check_linear_material(s.wall, "wall", root, reader);
     }
-    check_time_step(s, root, reader);
+    if (s.species.empty()) check_time_step(s, root, reader);
 }
 
 std::string one_line(std::string s)
@@ -452,6 +465,8 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
     for (const KeyEntry& e : key_table())
         if (e.stage == Stage::Wall)
             if (const TomlValue* v = lookup(root, e.key)) e.apply(spec, *v, reader);
+    read_species_tables(root, spec, reader,
+                        [&reader](const SimulationSpec& s, const TomlValue& tree) { check_species_case(s, tree, reader); });
 
     check_cross_keys(spec, root, reader);
 

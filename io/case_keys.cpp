@@ -220,6 +220,10 @@ std::vector<KeyEntry> build_key_table()
                    {"", "`\"discrete\"`: `radius_fractions` by number, or by volume (number fraction ∝ f_i / r_i³)",
                     "`\"number\"`; only with `\"discrete\"`"}),
 
+        choice_key("init.species_fraction_basis", k_fraction_basis_names, member(&S::species_fraction_basis),
+                   {"", "with [[species]] tables: their `fraction`s by number, or by solid volume (number share ∝ "
+                        "fraction / E[V] of the species; see \"Particle species\")"}),
+
         number_key("drum.radius", k_positive, member(&S::drum, &DrumSpec::radius),
                    {"m", "drum radius R; the axis is y, through the origin"}),
         number_key("drum.width", k_positive, member(&S::drum, &DrumSpec::width),

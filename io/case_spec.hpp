@@ -149,6 +149,33 @@ struct ObservablesSpec {
     double map_interval = 0.0;
 };
 
+/// One particle species: a [[species]] table (io/species_tables.cpp). Keys it does not give take
+/// the values of [particle] (density, radius, material), of [liquid] (contact_angle,
+/// initial_film_fraction) and "single" for the radius law; species[k] is the k-th table, from 0,
+/// and k is the `species` index of its particles in every output.
+struct SpeciesSpec {
+    std::string name;               ///< unique (`species[k].name`)
+    double fraction = 1.0;          ///< share of a lattice insertion, by init.species_fraction_basis (`species[k].fraction`)
+    bool bridges = true;            ///< takes part in liquid bridges and holds liquid (`species[k].bridges`)
+    ParticleSpec particle;          ///< radius, density and material (`species[k].density`, `.radius`, `.youngs_modulus`, ...)
+    InitSpec init;                  ///< only its radius-law keys are the species' (`species[k].radius_distribution`, ...)
+    double contact_angle_deg = 20.0;      ///< theta, degrees (`species[k].contact_angle`)
+    double initial_film_fraction = 0.05;  ///< (`species[k].initial_film_fraction`); 0 when bridges = false
+};
+
+/// Explicit parameters of one species pair (a [[pair]] table); a value < 0 is "not given" (the
+/// mixing rule's value stays, drivers/species_model.hpp).
+struct PairSpec {
+    std::size_t a = 0, b = 0;               ///< species indices (`pair[k].species` = ["name_a", "name_b"])
+    double restitution = -1.0;              ///< e (`pair[k].restitution`)
+    double friction = -1.0;                 ///< mu_s (`pair[k].friction`)
+    double rolling_friction = -1.0;         ///< mu_r (`pair[k].rolling_friction`)
+    double effective_youngs_modulus = -1.0; ///< E*, Pa, Hertz-Mindlin (`pair[k].effective_youngs_modulus`)
+    double effective_shear_modulus = -1.0;  ///< G*, Pa, Hertz-Mindlin (`pair[k].effective_shear_modulus`)
+    double stiffness = -1.0;                ///< k_n, N/m, linear law (`pair[k].stiffness`)
+    double contact_angle_deg = -1.0;        ///< theta of the pair's bridges, degrees (`pair[k].contact_angle`)
+};
+
 /// Upper bound on dt / t_Rayleigh (Hertz-Mindlin) and on dt / t_c (linear law); larger is refused.
 constexpr double k_max_dt_fraction = 0.2;
 
@@ -167,6 +194,11 @@ struct SimulationSpec {
     ParallelSpec parallel;
     OutputSpec output;
     ObservablesSpec observables;
+    /// [[species]] tables; empty: one species, the [particle] and [liquid] keys (as before species existed)
+    std::vector<SpeciesSpec> species;
+    std::vector<PairSpec> pairs;              ///< [[pair]] tables
+    /// species[k].fraction by number, or by volume (number share ∝ fraction / E_k[V]) (`init.species_fraction_basis`)
+    FractionBasis species_fraction_basis = FractionBasis::Number;
     std::string case_text;                    ///< the case file as read (plus --set lines), for provenance
     std::string case_dir;                     ///< directory of the case file (csv paths are relative to it)
 };

@@ -221,6 +221,7 @@ struct Expected {
     std::string name;
     std::vector<hsize_t> tail;
     bool per_contact;
+    bool optional = false;  ///< a with_species_only field: absent in a run of one species
 };
 
 std::vector<Expected> expected_datasets(hsize_t walls)
@@ -228,7 +229,8 @@ std::vector<Expected> expected_datasets(hsize_t walls)
     std::vector<Expected> out;
     const ParticleStore no_particles;
     no_particles.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
-        for (auto& [name, tail] : field_datasets(f, column, walls)) out.push_back({"particles/" + name, tail, false});
+        for (auto& [name, tail] : field_datasets(f, column, walls))
+            out.push_back({"particles/" + name, tail, false, (f.policies & with_species_only) != 0});
     });
     for (auto [name, tail] : {std::pair<const char*, std::vector<hsize_t>>{"ids", {2}}, {"tangential_spring", {3}},
                               {"rolling_spring", {3}}, {"share_first", {}}, {"share_second", {}}, {"flags", {}}})
@@ -276,6 +278,7 @@ std::string validate(const std::string& path)
     for (const Expected& e : expected_datasets(static_cast<hsize_t>(walls))) {
         std::vector<hsize_t> want{e.per_contact ? *m : *n};
         want.insert(want.end(), e.tail.begin(), e.tail.end());
+        if (e.optional && !h5::exists(root, e.name)) continue;
         const std::vector<hsize_t> shape = h5::dataset_shape(root, e.name);
         if (shape.empty()) return "dataset '" + e.name + "' is missing or unreadable";
         if (shape != want) return "dataset '" + e.name + "' has the wrong shape";
@@ -295,6 +298,7 @@ std::string bad_history(const ContactHistory& h)
 
 /// The first problem of one field value of a particle ("" when it is fine): FieldInfo::check.
 std::string bad_value(const FieldInfo&, GlobalId, std::size_t) { return ""; }  // ids: checked for order
+std::string bad_value(const FieldInfo&, std::uint8_t, std::size_t) { return ""; }  // species: checked against the case
 
 std::string bad_value(const FieldInfo& f, const Vec3& value, std::size_t)
 {
@@ -440,6 +444,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         h5::Handle g = h5::create_group(root, "particles", status);
         const ParticleStore sorted = unpacked_store<in_checkpoint>(p);  // this rank's block of the id order
         sorted.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
+            if ((f.policies & with_species_only) != 0 && !state.with_species) return;
             write_field(g.get(), f, column, pb, walls, comm, status);
         });
     }
@@ -530,6 +535,10 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     {
         h5::Handle g = h5::open_group(root, "particles", status);
         s.for_each_field(in_checkpoint, [&](const FieldInfo& f, auto& column) {
+            if ((f.policies & with_species_only) != 0) {
+                state.with_species = h5::exists(g.get(), f.name);
+                if (!state.with_species) return;  // zeros: species 0
+            }
             read_field(g.get(), f, column, pb, static_cast<std::size_t>(state.walls), comm, status);
         });
     }

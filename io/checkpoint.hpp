@@ -17,7 +17,7 @@
 //      policy, named as there, with its unit: id (N) uint64 ascending; position velocity
 //      angular_velocity force torque x_at_build (N, 3); radius mass inertia film (N);
 //      wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first, share_second}
-//      (N, W), flags (N, W) uint8
+//      (N, W), flags (N, W) uint8; species (N) uint8 only in a run with [[species]] tables
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
@@ -67,6 +67,9 @@ struct CheckpointState {
     /// absent in checkpoints written before provenance was recorded (then empty).
     std::vector<std::string> run_commits;
     int walls = k_max_walls;          ///< walls of the case: wall histories are stored for these only
+    /// The case has [[species]] tables: /particles/species (uint8, the species index) is written;
+    /// read: whether the file has it (without it every particle is species 0).
+    bool with_species = false;
     CheckpointParticles particles;
     std::vector<ContactRecord> contacts;
     /// Global sums of the maps sampled so far and their sample count (empty: no maps). Written

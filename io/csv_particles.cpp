@@ -12,9 +12,9 @@ namespace wetdem::io {
 namespace {
 
 /// The columns every particle file must have, in the order of the record's fields.
-enum Column { c_id, c_x, c_y, c_z, c_vx, c_vy, c_vz, c_wx, c_wy, c_wz, c_radius, c_film, c_liquid, k_num_columns };
+enum Column { c_id, c_x, c_y, c_z, c_vx, c_vy, c_vz, c_wx, c_wy, c_wz, c_radius, c_film, c_liquid, c_species, k_num_columns };
 const std::array<const char*, k_num_columns> k_column_names = {"id", "x",  "y",  "z",      "vx",   "vy",    "vz",
-                                                              "wx", "wy", "wz", "radius", "film", "liquid"};
+                                                              "wx", "wy", "wz", "radius", "film", "liquid", "species"};
 constexpr int k_num_required = c_film;  // every column before `film` is required
 
 std::string trim(const std::string& s)
@@ -157,6 +157,13 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path)
             if (r.film < 0.0)
                 reader.fail_field(line_no, where[film_column], name,
                                   name + " must be >= 0 (got " + fields[where[film_column]] + ")");
+        }
+        if (where[c_species] != k_absent) {
+            const double species = value(c_species);
+            if (!(species >= 0.0 && species < 256.0 && species == std::floor(species)))
+                reader.fail_field(line_no, where[c_species], "species",
+                                  "species must be a species index 0, 1, ... (got " + fields[where[c_species]] + ")");
+            r.species = static_cast<std::uint8_t>(species);
         }
         const auto [it, inserted] = line_of_id.emplace(r.id, line_no);
         if (!inserted)

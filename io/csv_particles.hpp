@@ -11,6 +11,7 @@
 #include "core/vec3.hpp"
 #include "io/errors.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct ParticleRecord {
     double radius = 0.0;        ///< m, > 0
     double film = 0.0;          ///< starting film volume, m^3: the liquid column, else the film column, else 0
     bool has_film = false;      ///< the file has a film or a liquid column
+    std::uint8_t species = 0;   ///< index of the particle's [[species]] table: the `species` column, else 0
 };
 
 /// Reads every particle, in file order. Numbers are read exactly (a value written with 17

@@ -18,14 +18,16 @@ namespace wetdem::io {
 namespace {
 
 /// Numbers per particle after its id: one per column of the header but the first.
-const int k_doubles_per_particle = [] {
-    const std::string header = final_csv_header();
+int doubles_per_particle(bool with_species)
+{
+    const std::string header = final_csv_header(with_species);
     return static_cast<int>(std::count(header.begin(), header.end(), ','));
-}();
+}
 
 std::string write_sorted(const std::string& path, const std::vector<std::uint64_t>& gids,
-                         const std::vector<double>& values)
+                         const std::vector<double>& values, bool with_species)
 {
+    const int k_doubles_per_particle = doubles_per_particle(with_species);
     std::vector<std::size_t> order(gids.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gids[a] < gids[b]; });
@@ -33,7 +35,7 @@ std::string write_sorted(const std::string& path, const std::vector<std::uint64_
     const std::string tmp = path + ".tmp";
     std::FILE* f = std::fopen(tmp.c_str(), "w");
     if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
-    bool ok = std::fprintf(f, "%s\n", final_csv_header().c_str()) > 0;
+    bool ok = std::fprintf(f, "%s\n", final_csv_header(with_species).c_str()) > 0;
     for (const std::size_t p : order) {
         if (!ok) break;
         ok = std::fprintf(f, "%" PRIu64, gids[p]) > 0;
@@ -54,18 +56,20 @@ std::string write_sorted(const std::string& path, const std::vector<std::uint64_
 
 }  // namespace
 
-std::string final_csv_header()
+std::string final_csv_header(bool with_species)
 {
     std::string header;
-    ParticleStore{}.for_each_field(0, [&header](const FieldInfo& f, const auto&) {
+    ParticleStore{}.for_each_field(0, [&header, with_species](const FieldInfo& f, const auto&) {
+        if ((f.policies & with_species_only) != 0 && !with_species) return;
         if (*f.csv != '\0') header += std::string(header.empty() ? "" : ",") + f.csv;
     });
     return header + ",liquid";
 }
 
 void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
-                     const std::string& path)
+                     const std::string& path, bool with_species)
 {
+    const int k_doubles_per_particle = doubles_per_particle(with_species);
     int rank = 0;
     int size = 1;
     MPI_Comm_rank(comm, &rank);
@@ -78,11 +82,12 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
     std::vector<double> values;
     values.reserve(n * static_cast<std::size_t>(k_doubles_per_particle));
     for (std::size_t i = 0; i < n; ++i) {
-        store.for_each_field(0, [&values, i](const FieldInfo& f, const auto& column) {
+        store.for_each_field(0, [&values, i, with_species](const FieldInfo& f, const auto& column) {
             using T = typename std::decay_t<decltype(column)>::value_type;
-            if (*f.csv == '\0') return;
+            if (*f.csv == '\0' || ((f.policies & with_species_only) != 0 && !with_species)) return;
             if constexpr (std::is_same_v<T, Vec3>) values.insert(values.end(), column[i].data(), column[i].data() + 3);
             else if constexpr (std::is_same_v<T, double>) values.push_back(column[i]);
+            else if constexpr (std::is_same_v<T, std::uint8_t>) values.push_back(static_cast<double>(column[i]));
         });
         values.push_back(liquid.empty() ? store.film[i] : liquid[i]);
     }
@@ -116,7 +121,7 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
                 value_displs.data(), MPI_DOUBLE, 0, comm);
 
     // 4. rank 0 writes; the outcome reaches every rank
-    const std::string error = rank == 0 ? write_sorted(path, all_gids, all_values) : std::string();
+    const std::string error = rank == 0 ? write_sorted(path, all_gids, all_values, with_species) : std::string();
     broadcast_root_error(comm, error);
 }
 

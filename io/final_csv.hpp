@@ -15,7 +15,8 @@ namespace wetdem::io {
 /// liquid of DESIGN.md §3, physics::ParticleLiquid::own). Summed over the file, `liquid` is the
 /// run's total liquid; read_particle_csv() puts it back as film, so that a run started from the
 /// file begins with every drop (its bridges form again at the first step, from the films).
-[[nodiscard]] std::string final_csv_header();
+/// `species` (the particle's species index) only with_species (a case with [[species]] tables).
+[[nodiscard]] std::string final_csv_header(bool with_species = false);
 
 /// Gathers the owned particles of every rank to rank 0, which writes them sorted by id, every value
 /// with 17 significant digits (so that reading the file back gives the same doubles, bit for bit).
@@ -26,6 +27,6 @@ namespace wetdem::io {
 /// \post on return (on every rank) the complete file exists under `path`.
 /// \throws OutputError on every rank when rank 0 cannot write the file.
 void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
-                     const std::string& path);
+                     const std::string& path, bool with_species = false);
 
 }  // namespace wetdem::io

@@ -30,6 +30,11 @@ std::string write_on_root(const std::string& path, const MapsFile& maps)
     h5::write_attribute(g.get(), "bin", maps.bin, status);
     h5::write_attribute(g.get(), "drum_radius", maps.drum_radius, status);
     h5::write_attribute(g.get(), "angle_of_repose_deg", maps.angle_of_repose_deg, status);
+    if (!maps.species_names.empty()) {
+        std::string names;
+        for (const std::string& n : maps.species_names) names += n + "\n";
+        h5::write_attribute(g.get(), "species", names, status);
+    }
     const auto nz = static_cast<std::uint64_t>(maps.nz);
     for (const MapField& f : maps.fields) {
         if (f.values.size() != nz * static_cast<std::uint64_t>(maps.nx)) {

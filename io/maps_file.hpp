@@ -9,6 +9,8 @@
 //                           bin held no particle
 //   /maps/x (nx), /maps/z (nz)          bin centres, m
 //   /maps/surface_x, /maps/surface_z    free-surface points of the averaged bed, m
+//   /maps/solid_fraction_species_<k>    (nz, nx), species k's part of solid_fraction, and the
+//                           attribute species (names, one a line): only with [[species]] tables
 #include "io/errors.hpp"
 
 #include <mpi.h>
@@ -33,6 +35,9 @@ struct MapsFile {
     std::int64_t samples = 0;
     double bin = 0.0, drum_radius = 0.0;         ///< m
     double angle_of_repose_deg = 0.0;
+    /// With several species: their names, in index order; field solid_fraction_species_<k> is
+    /// species k's solid fraction (attribute "species" of /maps, one name a line).
+    std::vector<std::string> species_names;
 };
 
 /// Rank 0 writes `maps` to `path`. Collective. \throws OutputError on every rank.

@@ -49,11 +49,13 @@ ParticleStore unpacked_store(const std::vector<Row>& rows)
 /// Whether a field's values are plain (one dataset of rows: ids, numbers, vectors), unlike the
 /// wall histories, which checkpoints write as a group of datasets.
 template <class T>
-inline constexpr bool is_plain_field = std::is_same_v<T, GlobalId> || std::is_same_v<T, double> || std::is_same_v<T, Vec3>;
+inline constexpr bool is_plain_field =
+    std::is_same_v<T, GlobalId> || std::is_same_v<T, double> || std::is_same_v<T, Vec3> || std::is_same_v<T, std::uint8_t>;
 
 /// Trailing dataset shape of one row of a plain field (after the particle index).
 inline std::vector<hsize_t> row_shape(const std::vector<GlobalId>&) { return {}; }
 inline std::vector<hsize_t> row_shape(const std::vector<double>&) { return {}; }
+inline std::vector<hsize_t> row_shape(const std::vector<std::uint8_t>&) { return {}; }
 inline std::vector<hsize_t> row_shape(const std::vector<Vec3>&) { return {3}; }
 
 /// Vectors as the rows of an (N, 3) dataset.

@@ -1,5 +1,7 @@
 #include "io/size_distribution.hpp"
 
+#include "io/species_mixture.hpp"
+
 namespace wetdem::io {
 
 RadiusDistribution radius_distribution(const SimulationSpec& spec)
@@ -21,6 +23,9 @@ RadiusDistribution radius_distribution(const SimulationSpec& spec)
     return RadiusDistribution::single(spec.particle.radius);
 }
 
-double reference_radius(const SimulationSpec& spec) { return radius_distribution(spec).mean_radius(); }
+double reference_radius(const SimulationSpec& spec)
+{
+    return spec.species.empty() ? radius_distribution(spec).mean_radius() : mixture_sizes(spec).mean_radius;
+}
 
 }  // namespace wetdem::io

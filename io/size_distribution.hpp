@@ -22,7 +22,7 @@ namespace wetdem::io {
 /// \throws std::invalid_argument for keys that describe no distribution (load_case refuses them first).
 [[nodiscard]] RadiusDistribution radius_distribution(const SimulationSpec& spec);
 
-/// r_ref = E[r] of radius_distribution(spec), m.
+/// r_ref = E[r] of radius_distribution(spec), or of the species mixture (io/species_mixture.hpp), m.
 [[nodiscard]] double reference_radius(const SimulationSpec& spec);
 
 }  // namespace wetdem::io

@@ -109,11 +109,13 @@ void write_derived(hid_t g, const std::vector<ParticleRow>& p, const RowBlock& r
 }
 
 /// /particles from this rank's block of the id order. Collective.
-void write_particles(hid_t root, const std::vector<ParticleRow>& p, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
+void write_particles(hid_t root, const std::vector<ParticleRow>& p, const RowBlock& rows, bool with_species, MPI_Comm comm,
+                     h5::H5Status& status)
 {
     h5::Handle g = h5::create_group(root, "particles", status);
     const ParticleStore sorted = unpacked_store<in_snapshot>(p);
     sorted.for_each_field(in_snapshot, [&](const FieldInfo& f, const auto& values) {
+        if ((f.policies & with_species_only) != 0 && !with_species) return;
         write_stored_field(g.get(), f, values, rows, comm, status);
     });
     write_derived(g.get(), p, rows, comm, status);
@@ -174,7 +176,7 @@ SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& part
     status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
 
     write_root_attributes(file.get(), info, prow, crow, comm, status);
-    write_particles(file.get(), p, prow, comm, status);
+    write_particles(file.get(), p, prow, info.with_species, comm, status);
     write_contacts(file.get(), c, crow, comm, status);
     status.check(file.close(), "closing the file");
     status.agree(comm, "snapshot '" + path + "'");
@@ -205,7 +207,7 @@ void SnapshotSeries::write(std::int64_t index, const ParticleStore& particles, c
         // and an older frame whose file this one replaces (a restart with another interval)
         frames_.erase(std::remove_if(frames_.begin(), frames_.end(), [&name](const XdmfFrame& f) { return f.file == name; }),
                       frames_.end());
-        frames_.push_back({name, info.step, info.time, counts.particles});
+        frames_.push_back({name, info.step, info.time, counts.particles, info.with_species});
         error = write_xdmf(xdmf_path(), frames_);
     }
     broadcast_root_error(comm_, error);

@@ -69,6 +69,7 @@ struct SnapshotInfo {
     double dt = 0.0;
     double wall_angle = 0.0;
     std::string case_text;
+    bool with_species = false;  ///< the case has [[species]] tables: /particles/species is written
 };
 
 inline constexpr std::int64_t k_snapshot_format_version = 2;  ///< 2: flow fields and bridges added

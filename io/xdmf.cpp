@@ -28,6 +28,8 @@ struct FieldEntry {
     const char* type;      ///< XDMF AttributeType
     int components;
     const char* number;    ///< XDMF NumberType
+    int precision = 8;     ///< bytes per number
+    bool species_only = false;  ///< written by runs with [[species]] tables only (with_species_only)
 };
 
 /// The snapshot's values that are not store fields (io/snapshot.hpp, SnapshotDerived).
@@ -43,9 +45,11 @@ constexpr FieldEntry k_derived_fields[] = {
 template <class T>
 FieldEntry stored_field(const FieldInfo& f, const std::vector<T>&)
 {
-    if constexpr (std::is_same_v<T, Vec3>) return {f.name, "Vector", 3, "Float"};
-    else if constexpr (std::is_same_v<T, GlobalId>) return {f.name, "Scalar", 1, "Int"};
-    else return {f.name, "Scalar", 1, "Float"};
+    const bool species_only = (f.policies & with_species_only) != 0;
+    if constexpr (std::is_same_v<T, Vec3>) return {f.name, "Vector", 3, "Float", 8, species_only};
+    else if constexpr (std::is_same_v<T, GlobalId>) return {f.name, "Scalar", 1, "Int", 8, species_only};
+    else if constexpr (std::is_same_v<T, std::uint8_t>) return {f.name, "Scalar", 1, "UChar", 1, species_only};
+    else return {f.name, "Scalar", 1, "Float", 8, species_only};
 }
 
 /// The attributes of every frame: the in_snapshot fields of the particle registry but the
@@ -66,10 +70,11 @@ std::string dims(std::uint64_t n, int components)
     return components == 1 ? std::to_string(n) : std::to_string(n) + " " + std::to_string(components);
 }
 
-std::string data_item(const XdmfFrame& f, const char* dataset, int components, const char* number)
+std::string data_item(const XdmfFrame& f, const char* dataset, int components, const char* number, int precision = 8)
 {
     return std::string("<DataItem Dimensions=\"") + dims(f.particles, components) + "\" NumberType=\"" + number +
-           "\" Precision=\"8\" Format=\"HDF\">" + f.file + ":/particles/" + dataset + "</DataItem>";
+           "\" Precision=\"" + std::to_string(precision) + "\" Format=\"HDF\">" + f.file + ":/particles/" + dataset +
+           "</DataItem>";
 }
 
 std::string number_text(double x)
@@ -101,8 +106,9 @@ std::string xdmf_text(const std::vector<XdmfFrame>& frames)
         x += "          " + data_item(f, k_geometry, 3, "Float") + "\n";
         x += "        </Geometry>\n";
         for (const FieldEntry& e : attributes) {
+            if (e.species_only && !f.species) continue;
             x += std::string("        <Attribute Name=\"") + e.name + "\" AttributeType=\"" + e.type + "\" Center=\"Node\">\n";
-            x += "          " + data_item(f, e.name, e.components, e.number) + "\n";
+            x += "          " + data_item(f, e.name, e.components, e.number, e.precision) + "\n";
             x += "        </Attribute>\n";
         }
         x += "      </Grid>\n";
@@ -147,7 +153,7 @@ std::vector<XdmfFrame> scan_snapshot_frames(const std::string& dir, std::int64_t
         const auto n = h5::read_uint_attribute(file.get(), "particles");
         const auto creator = h5::read_string_attribute(file.get(), "creator");
         if (!step || !time || !n || !creator || *creator != "wetdem" || *step > max_step) continue;
-        frames.push_back({name, *step, *time, *n});
+        frames.push_back({name, *step, *time, *n, h5::exists(file.get(), "particles/species")});
     }
     std::sort(frames.begin(), frames.end(), [](const XdmfFrame& a, const XdmfFrame& b) { return a.step < b.step; });
     return frames;

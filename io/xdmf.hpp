@@ -14,6 +14,7 @@ struct XdmfFrame {
     std::int64_t step = 0;
     double time = 0.0;           ///< s
     std::uint64_t particles = 0; ///< number of points
+    bool species = false;        ///< the file has /particles/species (a run with [[species]] tables)
 };
 
 /// The XDMF text of a series (frames in the given order).

@@ -7,6 +7,7 @@
 // with d = x_i - x_j (m), V_b the bridge volume (m^3), forces in N. Each bridge on its own, so
 // the bits are those of one bridge evaluated alone.
 #include "physics/liquid_bridge.hpp"
+#include "physics/species_pairs.hpp"
 #include "physics/staged_columns.hpp"
 
 #include <cmath>
@@ -32,13 +33,16 @@ public:
     }
 };
 
-/// Fills force_on_first and ruptures of every bridge of the batch (see the header).
-inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
+/// Fills force_on_first and ruptures of every bridge of the batch (see the header); params_of(k):
+/// bridge k's parameters (physics/species_pairs.hpp; the species pair's contact angle).
+template <class ParamsOf>
+void evaluate_bridges_with(BridgeBatch& b, ParamsOf params_of) noexcept
 {
     const std::size_t n = b.size();
     const StagedView<BridgeColumns> col = b.view();
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
+        const LiquidBridgeParams& liquid = params_of(k);
         const Lane3<double> d = col.get(column::d{}, k);
         const double r_i = col.get(column::radius_i{}, k), r_j = col.get(column::radius_j{}, k);
         const double volume = col.get(column::bridge_volume{}, k);
@@ -47,6 +51,12 @@ inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) n
         col.put(column::force_on_first{}, k, -((f / dist) * d));
         col.put(column::ruptures{}, k, select(bridge_ruptures(liquid, volume, separation), 1.0, 0.0));
     }
+}
+
+/// The same with one set of parameters for every bridge.
+inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
+{
+    evaluate_bridges_with(b, SameParams<LiquidBridgeParams>{liquid});
 }
 
 }  // namespace wetdem::physics

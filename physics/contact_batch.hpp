@@ -7,7 +7,8 @@
 //   stage:    the pair loop writes each touching pair's d = x_i - x_j and tag, then v_i - v_j,
 //             omega_i, omega_j, radii, masses and its two springs (ContactBatch::stage); the
 //             wall loop writes each touching wall contact's PairState and springs (StateBatch::add)
-//   evaluate: evaluate_contacts<Law> / evaluate_states<Law> write force_on_i, torque_on_i
+//   evaluate: evaluate_contacts<Law> / evaluate_states<Law> (with the parameters of every
+//             contact, physics/species_pairs.hpp) write force_on_i, torque_on_i
 //             (torque_on_j for pairs) and the updated springs into their columns, every contact
 //             on its own (no sums across contacts), so the bits are those of one contact
 //             evaluated alone (evaluate_contact)
@@ -16,6 +17,7 @@
 #include "core/lanes.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/rolling_resistance.hpp"
+#include "physics/species_pairs.hpp"
 #include "physics/staged_columns.hpp"
 
 #include <cstddef>
@@ -75,9 +77,10 @@ public:
     }
 };
 
-/// The loop of evaluate_law for one rolling law.
-template <class Law, RollingModel Rolling, class Batch, class StateOf>
-void evaluate_law_loop(Batch& b, const typename Law::Params& params, double dt, StateOf state) noexcept
+/// The loop of evaluate_law for one rolling law; params_of(k) gives item k's parameters
+/// (physics/species_pairs.hpp: SameParams or TabledParams).
+template <class Law, RollingModel Rolling, class Batch, class ParamsOf, class StateOf>
+void evaluate_law_loop(Batch& b, ParamsOf params_of, double dt, StateOf state) noexcept
 {
     constexpr bool two_bodies = Batch::Columns::template contains<column::torque_on_j>;
     const std::size_t n = b.size();
@@ -87,7 +90,7 @@ void evaluate_law_loop(Batch& b, const typename Law::Params& params, double dt, 
     for (std::size_t k = 0; k < n; ++k) {
         const PairState s = state(col, k);
         Lane3<double> xi_t = col.get(column::tangential_spring{}, k), xi_r = col.get(column::rolling_spring{}, k);
-        const ContactForce f = Law::template evaluate<Rolling>(s, params, dt, xi_t, xi_r);
+        const ContactForce f = Law::template evaluate<Rolling>(s, params_of(k), dt, xi_t, xi_r);
         col.put(column::tangential_spring{}, k, xi_t);
         col.put(column::rolling_spring{}, k, xi_r);
         col.put(column::force_on_i{}, k, f.force_on_i);
@@ -98,21 +101,23 @@ void evaluate_law_loop(Batch& b, const typename Law::Params& params, double dt, 
 
 /// The law over every item of a batch whose columns include tangential_spring, rolling_spring,
 /// force_on_i and torque_on_i (and torque_on_j for two bodies): state(col, k) gives item k's
-/// PairState. One loop, vectorised; the rolling law of the parameters is chosen once, outside it.
-template <class Law, class Batch, class StateOf>
-void evaluate_law(Batch& b, const typename Law::Params& params, double dt, StateOf state) noexcept
+/// PairState, params_of(k) its parameters. One loop, vectorised; the rolling law is chosen once,
+/// outside it (every species pair has the same one: io/species_tables.cpp refuses others).
+template <class Law, class Batch, class ParamsOf, class StateOf>
+void evaluate_law(Batch& b, ParamsOf params_of, double dt, StateOf state) noexcept
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
-    with_rolling_model(params.rolling_model, [&](auto rolling) {
-        evaluate_law_loop<Law, decltype(rolling)::value>(b, params, dt, state);
+    with_rolling_model(params_of.any().rolling_model, [&](auto rolling) {
+        evaluate_law_loop<Law, decltype(rolling)::value>(b, params_of, dt, state);
     });
 }
 
-/// The evaluate pass over every contact of the batch (see the header).
-template <class Law>
-void evaluate_contacts(ContactBatch& b, const typename Law::Params& params, double dt) noexcept
+/// The evaluate pass over every contact of the batch (see the header); params_of(k): contact k's
+/// parameters.
+template <class Law, class ParamsOf>
+void evaluate_contacts(ContactBatch& b, ParamsOf params_of, double dt) noexcept
 {
-    evaluate_law<Law>(b, params, dt, [](const StagedView<ContactColumns>& col, std::size_t k) {
+    evaluate_law<Law>(b, params_of, dt, [](const StagedView<ContactColumns>& col, std::size_t k) {
         return sphere_pair_state(col.get(column::d{}, k), col.get(column::dv{}, k), col.get(column::omega_i{}, k),
                                  col.get(column::omega_j{}, k), col.get(column::radius_i{}, k),
                                  col.get(column::radius_j{}, k), col.get(column::mass_i{}, k),
@@ -120,11 +125,12 @@ void evaluate_contacts(ContactBatch& b, const typename Law::Params& params, doub
     });
 }
 
-/// The law over every contact of a StateBatch: force_on_i, torque_on_i and the springs.
-template <class Law>
-void evaluate_states(StateBatch& b, const typename Law::Params& params, double dt) noexcept
+/// The law over every contact of a StateBatch: force_on_i, torque_on_i and the springs;
+/// params_of(k): contact k's parameters.
+template <class Law, class ParamsOf>
+void evaluate_states(StateBatch& b, ParamsOf params_of, double dt) noexcept
 {
-    evaluate_law<Law>(b, params, dt, [](const StagedView<StateColumns>& col, std::size_t k) {
+    evaluate_law<Law>(b, params_of, dt, [](const StagedView<StateColumns>& col, std::size_t k) {
         return PairState{col.get(column::normal{}, k),    col.get(column::overlap{}, k),
                          col.get(column::v_contact{}, k), col.get(column::omega_rel{}, k),
                          col.get(column::r_eff{}, k),     col.get(column::m_eff{}, k),

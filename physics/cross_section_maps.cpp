@@ -58,9 +58,9 @@ std::vector<double> strain_rate_magnitude(const std::vector<double>& ux, const s
     return rate;
 }
 
-MapAccumulator::MapAccumulator(const CrossSection& section)
-    : section_(section), bins_(static_cast<std::size_t>(section.num_bins())),
-      sums_(static_cast<std::size_t>(NumFields) * bins_, 0)
+MapAccumulator::MapAccumulator(const CrossSection& section, std::size_t species)
+    : section_(section), bins_(static_cast<std::size_t>(section.num_bins())), species_(species > 1 ? species : 0),
+      sums_((static_cast<std::size_t>(NumFields) + species_) * bins_, 0)
 {
 }
 
@@ -77,6 +77,7 @@ void MapAccumulator::add(const MapParticle& p)
     add_fixed(at(Temperature, b), p.temperature, k_temperature_quantum);
     add_fixed(at(Liquid, b), p.liquid, k_liquid_quantum);
     at(Bridges, b) += p.bridges;
+    if (species_ != 0) add_fixed(sums_[(static_cast<std::size_t>(NumFields) + p.species) * bins_ + b], p.volume, k_volume_quantum);
 }
 
 void MapAccumulator::restore(std::vector<std::int64_t> sums, std::int64_t samples)
@@ -86,12 +87,15 @@ void MapAccumulator::restore(std::vector<std::int64_t> sums, std::int64_t sample
     samples_ = samples;
 }
 
-CrossSectionMaps average_maps(const std::vector<std::int64_t>& total, std::int64_t samples, const CrossSection& section)
+CrossSectionMaps average_maps(const std::vector<std::int64_t>& total, std::int64_t samples, const CrossSection& section,
+                              std::size_t species)
 {
     using F = MapAccumulator::Field;
     using A = MapAccumulator;
     const auto bins = static_cast<std::size_t>(section.num_bins());
-    if (total.size() != static_cast<std::size_t>(F::NumFields) * bins) throw std::invalid_argument("map sums of another size");
+    const std::size_t extra = species > 1 ? species : 0;
+    if (total.size() != (static_cast<std::size_t>(F::NumFields) + extra) * bins)
+        throw std::invalid_argument("map sums of another size");
     auto sum = [&](F f, std::size_t b) { return static_cast<double>(total[static_cast<std::size_t>(f) * bins + b]); };
 
     CrossSectionMaps m;
@@ -101,6 +105,12 @@ CrossSectionMaps average_maps(const std::vector<std::int64_t>& total, std::int64
                         &m.granular_temperature, &m.liquid_per_particle, &m.liquid_per_volume, &m.bridges_per_particle})
         field->assign(bins, k_nan);
     const double space = section.bin * section.bin * section.depth * static_cast<double>(samples);
+    for (std::size_t k = 0; k < extra; ++k) {
+        std::vector<double> fraction(bins, 0.0);
+        for (std::size_t b = 0; b < bins && samples > 0; ++b)
+            fraction[b] = static_cast<double>(total[(static_cast<std::size_t>(F::NumFields) + k) * bins + b]) * k_volume_quantum / space;
+        m.species_solid_fraction.push_back(std::move(fraction));
+    }
     std::vector<char> valid(bins, 0);
     for (std::size_t b = 0; b < bins; ++b) {
         const double n = sum(F::Count, b);

@@ -12,6 +12,8 @@
 //   liquid_per_volume    sum L_i / (S h^2 w)                  m^3/m^3
 //   bridges_per_particle sum B_i / n_b                        -    (B_i: wet bridges of i)
 //   strain_rate          |D| = sqrt(2 D:D), D = (grad u + grad u^T) / 2 in the x-z plane   1/s
+//   species_solid_fraction[k]  sum over particles of species k of V_p / (S h^2 w)   -
+//                        (only with several species; they add up to solid_fraction)
 //
 // |D| = sqrt(2 (D_xx^2 + D_zz^2 + 2 D_xz^2)) equals the shear rate of a simple shear
 // u = (gamma_dot z, 0). The gradient is taken by central differences between neighbouring bins
@@ -35,6 +37,7 @@ struct MapParticle {
     double temperature = 0.0;  ///< m^2/s^2
     double liquid = 0.0;       ///< m^3
     int bridges = 0;
+    std::uint8_t species = 0;  ///< index of its species
 };
 
 /// The window-averaged maps, each nz x nx, row-major (index iz * nx + ix).
@@ -43,6 +46,7 @@ struct CrossSectionMaps {
     std::int64_t samples = 0;
     std::vector<double> solid_fraction, particle_count, flow_speed, flow_velocity_x, flow_velocity_z,
         granular_temperature, strain_rate, liquid_per_particle, liquid_per_volume, bridges_per_particle;
+    std::vector<std::vector<double>> species_solid_fraction;  ///< per species (empty with one species)
 };
 
 /// |D| = sqrt(2 D:D) of the in-plane field (ux, uz) per bin (see above); NaN where `valid` is 0.
@@ -59,7 +63,9 @@ public:
     static constexpr double k_temperature_quantum = 1e-13;  ///< m^2/s^2
     static constexpr double k_liquid_quantum = 1e-21;       ///< m^3
 
-    explicit MapAccumulator(const CrossSection& section);
+    /// With several species, one solid-volume sum per species follows the NumFields fields (a
+    /// case of one species keeps the sums it had before species existed).
+    explicit MapAccumulator(const CrossSection& section, std::size_t species = 1);
     /// Adds one particle to the current sample (particles outside the section are skipped).
     void add(const MapParticle& p);
     /// Ends a sample (every rank counts every sample, whether it added particles or not).
@@ -67,6 +73,8 @@ public:
 
     [[nodiscard]] const CrossSection& section() const noexcept { return section_; }
     [[nodiscard]] std::int64_t samples() const noexcept { return samples_; }
+    /// The number of species it was made for.
+    [[nodiscard]] std::size_t species() const noexcept { return species_ > 1 ? species_ : 1; }
     /// The raw sums (NumFields x bins, field-major; summed over ranks they give the global
     /// sums) and sample count; restore() puts them back (checkpoints).
     [[nodiscard]] const std::vector<std::int64_t>& sums() const noexcept { return sums_; }
@@ -76,12 +84,13 @@ private:
     std::int64_t& at(Field f, std::size_t bin) { return sums_[static_cast<std::size_t>(f) * bins_ + bin]; }
     CrossSection section_;
     std::size_t bins_;
+    std::size_t species_;  ///< extra per-species volume sums: 0, or the number of species
     std::vector<std::int64_t> sums_;
     std::int64_t samples_ = 0;
 };
 
 /// The averaged maps from the global sums (MapAccumulator::sums() summed over the ranks).
 [[nodiscard]] CrossSectionMaps average_maps(const std::vector<std::int64_t>& global_sums, std::int64_t samples,
-                                            const CrossSection& section);
+                                            const CrossSection& section, std::size_t species = 1);
 
 }  // namespace wetdem::physics

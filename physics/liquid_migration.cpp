@@ -90,6 +90,7 @@ void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const
             if (events[e->pair] != BridgeEvent::form) continue;
             BridgeOffer& mine = step.touch(e->pair, history[e->pair]).end[e->is_first ? 0 : 1];
             mine.changed = true;
+            if (!step.bridges_between(s.species[i], s.species[partner_of(list, *e)])) continue;
             const double available = film_start[i] + film_start[partner_of(list, *e)];
             if (available <= params.v_min) continue;
             const double v_max = pair_max_volume(s, list, params, e->pair);

@@ -5,7 +5,8 @@
 //
 //  A. local (per owned particle i, partners in global-id order), from the state at the start
 //     of the event phase:
-//     - formation with partner j: V_e = film_i + film_j, draw factor f = min(1, V_max / V_e);
+//     - formation with partner j (both of species that take part in bridges, else i offers
+//       nothing and the contact stays dry until it opens): V_e = film_i + film_j, draw factor f = min(1, V_max / V_e);
 //       i offers min(f film_i, what is left of its film) (several formations debit the film in
 //       partner order and never below zero); V_e <= V_min forms no bridge;
 //     - rupture of a bridge V_b: i receives V_b / 2; C_D of it is spread evenly over i's other
@@ -55,6 +56,13 @@ public:
     [[nodiscard]] const std::vector<std::uint32_t>& touched_pairs() const noexcept { return touched_; }
 
     std::vector<double> film_start;  ///< films of all particles (owned and ghost) at the phase start
+    /// Per species, 1 when it takes part in bridges (io/case_spec.hpp SpeciesSpec::bridges);
+    /// empty: every species does. A pair with a species that does not forms no bridge.
+    std::vector<std::uint8_t> species_bridges;
+    [[nodiscard]] bool bridges_between(std::uint8_t a, std::uint8_t b) const noexcept
+    {
+        return species_bridges.empty() || (species_bridges[a] != 0 && species_bridges[b] != 0);
+    }
 
 private:
     std::vector<BridgeUpdate> updates_;

@@ -20,6 +20,7 @@
 #include "physics/contact_batch.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/liquid_bridge.hpp"
+#include "physics/species_pairs.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -91,6 +92,7 @@ struct Arrays {
     const Vec3* omega;
     const double* radius;
     const double* mass;
+    const std::uint8_t* species;
     const CellGrid* grid;
     bool periodic;
     ContactHistory* hist;
@@ -149,24 +151,40 @@ inline void add_capillary_force(const BridgeBatch& bridges, std::size_t b, Bridg
         events[bridges.tag[b]] = BridgeEvent::rupture;
 }
 
+/// The capillary forces of a block of bridges: one set of parameters, or each bridge's species
+/// pair's (rows[k]).
+inline void evaluate_bridge_block(BridgeBatch& bridges, const SpeciesPairTable<LiquidBridgeParams>& liquid,
+                                  const PairRow* rows) noexcept
+{
+    if (liquid.single()) evaluate_bridges(bridges, liquid.first());
+    else evaluate_bridges_with(bridges, TabledParams<LiquidBridgeParams>{liquid.values.data(), rows});
+}
+
 /// 1c, one block of touching pairs: staged, the law, the springs back to the histories, the
 /// bridges of the block, then each end's share written once: F = F_contact (+ F_capillary) on
 /// the first end, -F on the other (negation is exact, so the sums are those of adding F_contact
 /// and F_capillary). A touching pair without a bridge that did not form dry gets a formation event.
+/// With several species each pair takes the parameters of its species pair (rows staged here).
 template <class Law>
-void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count, const typename Law::Params& params,
-                    const LiquidBridgeParams* liquid, double dt, ContactBatch& batch, BridgeBatch& bridges)
+void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
+                    const SpeciesPairTable<typename Law::Params>& params,
+                    const SpeciesPairTable<LiquidBridgeParams>* liquid, double dt, ContactBatch& batch,
+                    BridgeBatch& bridges)
 {
+    const bool one_species = params.single();
+    PairRow rows[k_pair_block], bridge_rows[k_pair_block];
     batch.clear(k_pair_block);
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
         const ContactHistory& h = a.hist[p];
+        if (!one_species) rows[k] = params.row(a.species[i], a.species[j]);
         batch.push(p);
         batch.put(column::d{}, k, to_lane(a.separation(p)));
         batch.stage(k, to_lane(Vec3(a.v[i] - a.v[j])), to_lane(a.omega[i]), to_lane(a.omega[j]), a.radius[i], a.radius[j],
                     a.mass[i], a.mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
     }
-    evaluate_contacts<Law>(batch, params, dt);
+    if (one_species) evaluate_contacts<Law>(batch, SameParams<typename Law::Params>{params.first()}, dt);
+    else evaluate_contacts<Law>(batch, TabledParams<typename Law::Params>{params.values.data(), rows}, dt);
     std::uint8_t wet[k_pair_block];
     bridges.clear(liquid != nullptr ? k_pair_block : 0);
     for (std::size_t k = 0; k < count; ++k) {
@@ -176,12 +194,13 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
         h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
         h.touching = true;
         wet[k] = liquid != nullptr && h.wet;
-        if (wet[k])
+        if (wet[k]) {
+            if (!one_species) bridge_rows[bridges.size()] = rows[k];
             bridges.add(p, batch.get(column::d{}, k), a.radius[a.first[p]], a.radius[a.second[p]], h.bridge_volume());
-        else if (liquid != nullptr && !h.formed_dry)  // touching, no bridge
+        } else if (liquid != nullptr && !h.formed_dry)  // touching, no bridge
             a.events[p] = BridgeEvent::form;
     }
-    if (bridges.size() != 0) evaluate_bridges(bridges, *liquid);
+    if (bridges.size() != 0) evaluate_bridge_block(bridges, *liquid, bridge_rows);
     for (std::size_t k = 0, b = 0; k < count; ++k) {
         Vec3 f = to_vec3(batch.get(column::force_on_i{}, k));
         if (wet[k]) add_capillary_force(bridges, b++, a.events, f);
@@ -192,14 +211,16 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
 /// 1d, one block of bridged pairs that are apart: the capillary force alone (zero where the bridge
 /// ruptures, which records its event).
 inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
-                               const LiquidBridgeParams& liquid, BridgeBatch& bridges)
+                               const SpeciesPairTable<LiquidBridgeParams>& liquid, BridgeBatch& bridges)
 {
+    PairRow rows[k_pair_block];
     bridges.clear(k_pair_block);
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k];
+        if (!liquid.single()) rows[k] = liquid.row(a.species[a.first[p]], a.species[a.second[p]]);
         bridges.add(p, to_lane(a.separation(p)), a.radius[a.first[p]], a.radius[a.second[p]], a.hist[p].bridge_volume());
     }
-    evaluate_bridges(bridges, liquid);
+    evaluate_bridge_block(bridges, liquid, rows);
     for (std::size_t k = 0; k < count; ++k) {
         Vec3 f = Vec3::Zero();
         add_capillary_force(bridges, k, a.events, f);
@@ -209,7 +230,8 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
 
 }  // namespace pair_pass
 
-/// Pass 1. `liquid` is nullptr for a dry run. Touching pairs are staged and evaluated in blocks
+/// Pass 1. `params`: the contact law's parameters per species pair; `liquid`: the bridges' per
+/// species pair (physics/species_pairs.hpp), nullptr for a dry run. Touching pairs are staged and evaluated in blocks
 /// (physics/contact_batch.hpp). Between two calls with the same list build the history may
 /// change only by the liquid events (see PairResults::may_be_engaged). `between` runs once the
 /// pairs of two owned particles are classified and before any ghost is read (the ghosts' halo
@@ -217,7 +239,8 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
 /// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
-                    const typename Law::Params& params, const LiquidBridgeParams* liquid, double dt,
+                    const SpeciesPairTable<typename Law::Params>& params,
+                    const SpeciesPairTable<LiquidBridgeParams>* liquid, double dt,
                     std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events,
                     const std::function<void()>& between = {})
 {
@@ -238,7 +261,7 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     results.apart_engaged.resize(n_pairs);
     const pair_pass::Arrays a{list.first.data(), list.second.data(), list.slot_first.data(), list.slot_second.data(),
                               s.x.data(),        s.v.data(),      s.omega.data(),      s.radius.data(),
-                              s.mass.data(),     &grid,           grid.any_periodic(), history.data(),
+                              s.mass.data(),     s.species.data(), &grid,           grid.any_periodic(), history.data(),
                               results.share.data(), events.data()};
     std::uint8_t* const exerts_force = results.exerts_force.data();
     std::uint8_t* const may_be_engaged = results.may_be_engaged.data();

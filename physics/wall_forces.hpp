@@ -75,14 +75,18 @@ inline void open_wall_contact(WallHistory& history) noexcept
 
 /// The contacts of the candidates of find_wall_candidates (the others are clear), added to
 /// s.force and s.torque in the candidates' order. The touching candidates are staged in
-/// `scratch` and evaluated in one vectorised loop (physics/contact_batch.hpp).
+/// `scratch` and evaluated in one vectorised loop (physics/contact_batch.hpp). per_species[a]:
+/// the parameters of a particle of species a against the walls; with one species, that one set
+/// for every contact.
 template <class Law>
 void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std::vector<WallCandidate>& candidates,
-                     const typename Law::Params& p, double dt, StateBatch& scratch) noexcept
+                     const std::vector<typename Law::Params>& per_species, double dt, StateBatch& scratch) noexcept
 {
     // in blocks of k_wall_block candidates, so that a block's columns stay in the first cache
     // levels; the forces are added in candidate order all the same
     constexpr std::size_t k_wall_block = 256;
+    const bool one_species = per_species.size() == 1;
+    PairRow rows[k_wall_block];
     for (std::size_t begin = 0; begin < candidates.size(); begin += k_wall_block) {
         const std::size_t end = std::min(candidates.size(), begin + k_wall_block);
         scratch.clear(k_wall_block);
@@ -90,10 +94,14 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std
             const WallCandidate& c = candidates[k];
             WallHistory& h = s.wall_history[c.particle][c.wall];
             PairState state;
-            if (wall_pair_state(s, c.particle, walls[c.wall], h, state))
-                scratch.add(static_cast<std::uint32_t>(k), state, to_lane(h.tangential_spring), to_lane(h.rolling_spring));
+            if (!wall_pair_state(s, c.particle, walls[c.wall], h, state)) continue;
+            rows[scratch.size()] = s.species[c.particle];
+            scratch.add(static_cast<std::uint32_t>(k), state, to_lane(h.tangential_spring), to_lane(h.rolling_spring));
         }
-        evaluate_states<Law>(scratch, p, dt);
+        if (one_species)
+            evaluate_states<Law>(scratch, SameParams<typename Law::Params>{per_species.front()}, dt);
+        else
+            evaluate_states<Law>(scratch, TabledParams<typename Law::Params>{per_species.data(), rows}, dt);
         for (std::size_t k = 0; k < scratch.size(); ++k) {
             const WallCandidate& c = candidates[scratch.tag[k]];
             WallHistory& h = s.wall_history[c.particle][c.wall];
@@ -116,7 +124,7 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const typ
     std::vector<WallCandidate> candidates;
     find_wall_candidates(s, walls, 0.0, candidates);
     StateBatch scratch;
-    add_wall_forces<Law>(s, walls, candidates, p, dt, scratch);
+    add_wall_forces<Law>(s, walls, candidates, std::vector<typename Law::Params>{p}, dt, scratch);
 }
 
 }  // namespace wetdem::physics

@@ -88,6 +88,27 @@ foreach(_np 2 3)
                        FIXTURES_REQUIRED invariance_drum_poly_wet PROCESSORS ${_np})
   list(APPEND _cli_tests invariance_drum_poly_wet_np${_np})
 endforeach()
+# A two-species polydisperse wet drum (issue #16 item 2, tests/cli/drum_species_wet.toml): wet
+# log-normal glass and dry steel beads of another size, species and radii keyed by (seed, id);
+# 10 000 steps (falling, bridges forming between glass beads, the drum starting to turn) on 1, 2,
+# 3 and 4 ranks, and on 3 with a forced re-balance half way; liquid drift below 1e-12.
+set(_out ${CMAKE_BINARY_DIR}/invariance/drum_species_wet)
+set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
+         --case ${_cli_dir}/drum_species_wet.toml --max-liquid-drift 1e-12)
+add_test(NAME invariance_drum_species_wet_np1 COMMAND ${_run} --np 1 --out ${_out}/np1)
+set_tests_properties(invariance_drum_species_wet_np1 PROPERTIES FIXTURES_SETUP invariance_drum_species_wet PROCESSORS 1)
+list(APPEND _cli_tests invariance_drum_species_wet_np1)
+foreach(_np 2 3 4)
+  add_test(NAME invariance_drum_species_wet_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1)
+  set_tests_properties(invariance_drum_species_wet_np${_np} PROPERTIES
+                       FIXTURES_REQUIRED invariance_drum_species_wet PROCESSORS ${_np})
+  list(APPEND _cli_tests invariance_drum_species_wet_np${_np})
+endforeach()
+add_test(NAME invariance_drum_species_wet_np3_rebalance
+         COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 -- --set parallel.force_rebalance_step=5000)
+set_tests_properties(invariance_drum_species_wet_np3_rebalance PROPERTIES
+                     FIXTURES_REQUIRED invariance_drum_species_wet PROCESSORS 3)
+list(APPEND _cli_tests invariance_drum_species_wet_np3_rebalance)
 # The axially periodic wet drum of MercuryDPM's RotatingDrumWet demo (issue #16 item 4,
 # drivers/cases/drum_periodic_wet.toml: 319 beads, no end plates, particles and bridges wrap
 # across y = +-width/2): 1 s (14 000 steps; settling, bridges at every contact, the first half
@@ -126,6 +147,30 @@ _cli_error_test(unknown_key "drum.rmp"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/unknown_key --set drum.rmp=3)
 _cli_error_test(wrong_type "drum.rpm"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/wrong_type --set drum.rpm=fast)
+# [[species]] and [[pair]] tables (issue #16 item 6): the key named as species[k].key / pair[k].key
+set(_cli_species_case ${_cli_dir}/drum_species_wet.toml)
+_cli_error_test(species_unknown_key "species[1].densty"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_unknown_key --set species.steel.densty=3)
+_cli_error_test(species_negative_density "species[1].density"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_negative_density --set species.1.density=-1)
+_cli_error_test(species_wrong_type "species[0].contact_angle"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_wrong_type --set species.glass.contact_angle=wet)
+_cli_error_test(species_fractions "species[k].fraction"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_fractions --set species.glass.fraction=0.7)
+_cli_error_test(species_dry_film "species[1].initial_film_fraction"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_dry_film
+                --set species.steel.initial_film_fraction=0.01)
+_cli_error_test(species_radius_law "species[0].radius_max"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_radius_law --set species.0.radius_max=0.9e-3)
+_cli_error_test(species_no_such "no [[species]] table 'brass'"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/species_no_such --set species.brass.density=8000)
+_cli_error_test(pair_unknown_species "pair[0].species"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_unknown_species
+                "--set=pair.0.species=[\"glass\", \"brass\"]")
+_cli_error_test(pair_wrong_law "pair[0].stiffness"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_wrong_law --set pair.0.stiffness=1e4)
+_cli_error_test(pair_restitution "pair[0].restitution"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_restitution --set pair.0.restitution=1.5)
 _cli_error_test(negative_radius "particle.radius"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/negative_radius --set particle.radius=-1)
 _cli_error_test(bad_rolling_model "wall.rolling_model"
@@ -207,6 +252,14 @@ add_test(NAME io4_restart_exact_periodic_np2_to_np3
                  --out ${_io4_out}/exact_periodic_2_3 -- --set output.snapshot_interval=0.1)
 set_tests_properties(io4_restart_exact_periodic_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
 list(APPEND _io4_tests io4_restart_exact_periodic_np2_to_np3)
+
+# The same with two species (issue #16 item 2): the species column travels through the
+# checkpoint; 5000 + 5000 steps of tests/cli/drum_species_wet.toml, 2 -> 3 ranks.
+add_test(NAME io4_restart_exact_species_np2_to_np3
+         COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_dir}/drum_species_wet.toml --steps 10000 --dt 2.5e-6
+                 --np 2 --np-restart 3 --max-liquid-drift 1e-12 --out ${_io4_out}/exact_species_2_3)
+set_tests_properties(io4_restart_exact_species_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
+list(APPEND _io4_tests io4_restart_exact_species_np2_to_np3)
 
 # A signal to mpiexec mid-run leaves a checkpoint from which the run finishes.
 foreach(_sig TERM USR1)

@@ -78,8 +78,8 @@ std::size_t count_snapshot_fields()
 {
     std::size_t n = 0;
     const ParticleStore no_particles;
-    no_particles.for_each_field(in_snapshot, [&n](const FieldInfo&, const auto&) { ++n; });
-    return n;
+    no_particles.for_each_field(in_snapshot, [&n](const FieldInfo& f, const auto&) { n += (f.policies & with_species_only) == 0; });
+    return n;  // a run without [[species]] tables writes no species field
 }
 
 }  // namespace
@@ -170,6 +170,11 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
         no_particles.for_each_field(in_snapshot, [&](const FieldInfo& field, const auto& column) {
             using T = typename std::decay_t<decltype(column)>::value_type;
             const std::string name = std::string("particles/") + field.name;
+            if ((field.policies & with_species_only) != 0) {  // only in runs with [[species]] tables
+                CHECK(!io::h5::exists(f, name));
+                CHECK_THAT(xdmf, !Contains("snapshot_000007.h5:/" + name + "<"));
+                return;
+            }
             INFO("in_snapshot field " << field.name);
             if constexpr (io::is_plain_field<T>) {
                 std::vector<hsize_t> shape{560};

@@ -82,7 +82,7 @@ int pair_batch_mismatches(const Material& material, ContactBatch& batch, int& sl
         const Vec3 f_t = to_vec3(expected[k].force_on_i - expected[k].normal_force * s.normal);
         sliding += f_t.norm() >= (1.0 - 1e-12) * params.friction * expected[k].normal_force;
     }
-    evaluate_contacts<Law>(batch, params, k_dt);
+    evaluate_contacts<Law>(batch, SameParams<typename Law::Params>{params}, k_dt);
     int mismatches = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
         mismatches += !same_bits(expected[k].force_on_i, batch.get(column::force_on_i{}, k));
@@ -119,7 +119,7 @@ int wall_batch_mismatches(const Material& particle, const Material& wall, StateB
         single[k] = h;
         expected[k] = evaluate_contact<Law>(s, params, k_dt, single[k]);
     }
-    evaluate_states<Law>(batch, params, k_dt);
+    evaluate_states<Law>(batch, SameParams<typename Law::Params>{params}, k_dt);
     int mismatches = 0;
     for (std::size_t k = 0; k < k_contacts; ++k) {
         mismatches += !same_bits(expected[k].force_on_i, batch.get(column::force_on_i{}, k));
