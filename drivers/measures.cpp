@@ -70,7 +70,8 @@ double mean_bridge_force(const Simulation& sim)
             if (!h.wet || s.is_ghost(i)) continue;
             const double separation = sim.grid().minimum_image(s.x[j] - s.x[i]).norm() - s.radius[i] - s.radius[j];
             const double R = physics::bridge_radius(s.radius[i], s.radius[j]);
-            sum_and_count[0] += physics::capillary_force(*sim.liquid_params(), R, h.bridge_volume(), separation);
+            const physics::LiquidBridgeParams& pair = sim.liquid_pair_params().of(s.species[i], s.species[j]);
+            sum_and_count[0] += physics::capillary_force(pair, R, h.bridge_volume(), separation);
             sum_and_count[1] += 1.0;
         }
     }

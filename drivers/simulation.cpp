@@ -40,6 +40,10 @@ Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState
 void Simulation::set_up_species()
 {
     if (liquid_) liquid_pairs_ = make_species_liquid_model(spec_, *liquid_);
+    wall_bridges_species_.clear();
+    if (wall_bridges_)  // species k against a wall: its own contact angle, the pair (k, k)
+        for (std::uint8_t k = 0; k < liquid_pairs_.n; ++k)
+            wall_bridges_species_.push_back({liquid_pairs_.of(k, k), wall_bridges_->beta, wall_bridges_->v_max_absolute});
     liquid_step_.species_bridges.clear();
     for (const io::SpeciesSpec& sp : spec_.species) liquid_step_.species_bridges.push_back(sp.bridges ? 1 : 0);
 }
@@ -278,7 +282,7 @@ void Simulation::liquid_events()
     physics::apply_local_liquid_events(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
     reconcile_bridges();
     physics::resolve_bridges(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
-    if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, *wall_bridges_);
+    if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, wall_bridges_species_);
     timer_.mark(Phase::Liquid);
 }
 

@@ -182,6 +182,7 @@ private:
     std::optional<physics::LiquidBridgeParams> liquid_;
     physics::SpeciesPairTable<physics::LiquidBridgeParams> liquid_pairs_;  // per species pair (wet runs)
     std::optional<physics::WallBridgeParams> wall_bridges_;
+    std::vector<physics::WallBridgeParams> wall_bridges_species_;  // per species (one: *wall_bridges_)
     std::vector<physics::BridgeEvent> events_;
     physics::LiquidStep liquid_step_;
     std::unordered_map<GlobalId, std::uint32_t> owned_index_;

@@ -183,7 +183,8 @@ std::vector<KeyEntry> build_key_table()
         string_key("init.csv_file", member(&S::init, &InitSpec::csv_file),
                    {"", "CSV with header `id,x,y,z,vx,vy,vz,wx,wy,wz,radius[,film][,liquid][,...]`, relative to the "
                         "case file; a `liquid` column (final.csv's) is each bead's starting film, else a `film` "
-                        "column; other columns are ignored; at least one row",
+                        "column; a `species` column the bead's species index (with [[species]] tables); other "
+                        "columns are ignored; at least one row",
                     "none"}),
         integer_key("init.count", 0, member(&S::init, &InitSpec::count),
                     {"", "particles to insert; 0 = from the fill fraction"}),

@@ -12,6 +12,8 @@
 // each end's share (force and torque on that particle) straight into the particle's incidence
 // entry (NeighborList::slot_first / slot_second), so pass 2 reads each particle's shares in one
 // run of memory; entries of pairs that exert nothing hold zeros (adding +0 changes no sum).
+// Parameters come per species pair (physics/species_pairs.hpp): a block of pairs looks up each
+// pair's row by the two particles' species; a run of one species passes its one set (no lookup).
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"

@@ -28,4 +28,9 @@ struct WallBridgeParams {
 /// \pre contact forces of this step already summed (WallHistory::touching is current)
 void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls, const WallBridgeParams& params) noexcept;
 
+/// The same with the parameters of each particle's species (per_species[k]: species k's, its
+/// contact angle; a species without bridges has no film, so it forms none).
+void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls,
+                        const std::vector<WallBridgeParams>& per_species) noexcept;
+
 }  // namespace wetdem::physics

@@ -76,34 +76,31 @@ endforeach()
 # A polydisperse wet drum from its lattice (issue #16, tests/cli/drum_poly_wet.toml): the radii
 # are keyed by (seed, id) like the jitter, so every rank count inserts the same beads. It runs to
 # the case's own end time (settling, bridges at every contact, rotation), on 1, 2 and 3 ranks.
-set(_out ${CMAKE_BINARY_DIR}/invariance/drum_poly_wet)
-set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
-         --case ${_cli_dir}/drum_poly_wet.toml --max-liquid-drift 1e-12)
-add_test(NAME invariance_drum_poly_wet_np1 COMMAND ${_run} --np 1 --out ${_out}/np1)
-set_tests_properties(invariance_drum_poly_wet_np1 PROPERTIES FIXTURES_SETUP invariance_drum_poly_wet PROCESSORS 1)
-list(APPEND _cli_tests invariance_drum_poly_wet_np1)
-foreach(_np 2 3)
-  add_test(NAME invariance_drum_poly_wet_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1)
-  set_tests_properties(invariance_drum_poly_wet_np${_np} PROPERTIES
-                       FIXTURES_REQUIRED invariance_drum_poly_wet PROCESSORS ${_np})
-  list(APPEND _cli_tests invariance_drum_poly_wet_np${_np})
-endforeach()
+# invariance_<name>_np1 (the fixture) and _np<N> for every N of ARGN: tests/cli/<name>.toml to its
+# own end time, final.csv of N ranks byte for byte that of one, liquid drift below 1e-12.
+function(_invariance_wet_case name)
+  set(_out ${CMAKE_BINARY_DIR}/invariance/${name})
+  set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
+           --case ${_cli_dir}/${name}.toml --max-liquid-drift 1e-12)
+  add_test(NAME invariance_${name}_np1 COMMAND ${_run} --np 1 --out ${_out}/np1)
+  set_tests_properties(invariance_${name}_np1 PROPERTIES FIXTURES_SETUP invariance_${name} PROCESSORS 1)
+  set(_added invariance_${name}_np1)
+  foreach(_np ${ARGN})
+    add_test(NAME invariance_${name}_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1)
+    set_tests_properties(invariance_${name}_np${_np} PROPERTIES FIXTURES_REQUIRED invariance_${name} PROCESSORS ${_np})
+    list(APPEND _added invariance_${name}_np${_np})
+  endforeach()
+  set(_cli_tests ${_cli_tests} ${_added} PARENT_SCOPE)
+endfunction()
+_invariance_wet_case(drum_poly_wet 2 3)
 # A two-species polydisperse wet drum (issue #16 item 2, tests/cli/drum_species_wet.toml): wet
 # log-normal glass and dry steel beads of another size, species and radii keyed by (seed, id);
 # 10 000 steps (falling, bridges forming between glass beads, the drum starting to turn) on 1, 2,
 # 3 and 4 ranks, and on 3 with a forced re-balance half way; liquid drift below 1e-12.
+_invariance_wet_case(drum_species_wet 2 3 4)
 set(_out ${CMAKE_BINARY_DIR}/invariance/drum_species_wet)
 set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
          --case ${_cli_dir}/drum_species_wet.toml --max-liquid-drift 1e-12)
-add_test(NAME invariance_drum_species_wet_np1 COMMAND ${_run} --np 1 --out ${_out}/np1)
-set_tests_properties(invariance_drum_species_wet_np1 PROPERTIES FIXTURES_SETUP invariance_drum_species_wet PROCESSORS 1)
-list(APPEND _cli_tests invariance_drum_species_wet_np1)
-foreach(_np 2 3 4)
-  add_test(NAME invariance_drum_species_wet_np${_np} COMMAND ${_run} --np ${_np} --out ${_out}/np${_np} --ref ${_out}/np1)
-  set_tests_properties(invariance_drum_species_wet_np${_np} PROPERTIES
-                       FIXTURES_REQUIRED invariance_drum_species_wet PROCESSORS ${_np})
-  list(APPEND _cli_tests invariance_drum_species_wet_np${_np})
-endforeach()
 add_test(NAME invariance_drum_species_wet_np3_rebalance
          COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 -- --set parallel.force_rebalance_step=5000)
 set_tests_properties(invariance_drum_species_wet_np3_rebalance PROPERTIES

@@ -163,8 +163,9 @@ TEST_CASE("Without species tables every particle is species 0 and the tables hol
 TEST_CASE("A two-species wet drum: the dry species holds no liquid, the liquid is conserved, the same bits on any rank count",
           "[drivers][mpi]")
 {
-    const io::SimulationSpec spec = io::load_case(k_species_case, {});
-    const long steps = 3000;
+    // random initial speeds up to 0.3 m/s: the beads collide within the few thousand steps
+    const io::SimulationSpec spec = io::load_case(k_species_case, {"init.speed=0.3"});
+    const long steps = 4000;
     const testing::OneRankComparison cmp = testing::compare_with_one_rank(spec, steps);
     CHECK(cmp.particle == -1);
     CHECK(cmp.contact == -1);
