@@ -183,7 +183,8 @@ std::vector<KeyEntry> build_key_table()
         string_key("init.csv_file", member(&S::init, &InitSpec::csv_file),
                    {"", "CSV with header `id,x,y,z,vx,vy,vz,wx,wy,wz,radius[,film][,liquid][,...]`, relative to the "
                         "case file; a `liquid` column (final.csv's) is each bead's starting film, else a `film` "
-                        "column; other columns are ignored; at least one row",
+                        "column; a `species` column the bead's species index (with [[species]] tables); other "
+                        "columns are ignored; at least one row",
                     "none"}),
         integer_key("init.count", 0, member(&S::init, &InitSpec::count),
                     {"", "particles to insert; 0 = from the fill fraction"}),
@@ -219,6 +220,10 @@ std::vector<KeyEntry> build_key_table()
         choice_key("init.fraction_basis", k_fraction_basis_names, member(&S::init, &InitSpec::fraction_basis),
                    {"", "`\"discrete\"`: `radius_fractions` by number, or by volume (number fraction ∝ f_i / r_i³)",
                     "`\"number\"`; only with `\"discrete\"`"}),
+
+        choice_key("init.species_fraction_basis", k_fraction_basis_names, member(&S::species_fraction_basis),
+                   {"", "with [[species]] tables: their `fraction`s by number, or by solid volume (number share ∝ "
+                        "fraction / E[V] of the species; see \"Particle species\")"}),
 
         number_key("drum.radius", k_positive, member(&S::drum, &DrumSpec::radius),
                    {"m", "drum radius R; the axis is y, through the origin"}),

@@ -111,7 +111,7 @@ void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes,
         c.batch_.clear(2 * k_block);
         c.staged_.clear();
         const auto flush = [&]() {
-            evaluate_states<Law>(c.batch_, params[m], dt);
+            evaluate_states<Law>(c.batch_, SameParams<typename Law::Params>{params[m]}, dt);
             for (std::size_t k = 0; k < c.batch_.size(); ++k) {
                 const auto& st = c.staged_[k];
                 const std::uint32_t i = c.particle_[st.near];
