@@ -1,8 +1,10 @@
 #include "drivers/contact_model.hpp"
 
 #include "core/solid_sphere.hpp"
+#include "drivers/species_model.hpp"
 #include "io/errors.hpp"
 #include "io/size_distribution.hpp"
+#include "io/species_mixture.hpp"
 
 #include <iomanip>
 #include <sstream>
@@ -28,12 +30,13 @@ physics::Material to_material(const io::MaterialSpec& m)
 
 ContactModel make_contact_model(const io::SimulationSpec& spec)
 {
+    if (!spec.species.empty()) return make_species_contact_model(spec);
     const physics::Material particle = to_material(spec.particle.material), wall = to_material(spec.wall);
     try {
         if (spec.contact_model == io::ContactModel::HertzMindlin) {
             return ContactModelOf<physics::HertzMindlin>{
-                physics::make_params(particle, particle),
-                physics::make_params(particle, wall, physics::PairKind::particle_wall)};
+                physics::single_species(physics::make_params(particle, particle)),
+                {physics::make_params(particle, wall, physics::PairKind::particle_wall)}};
         }
         // The linear law's collision time refers to two particles of the case's reference radius
         // (the number-mean radius, io/size_distribution.hpp; m* = m/2) and, for walls, to one
@@ -41,8 +44,8 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
         const double r = io::reference_radius(spec);
         const double m = solid_sphere_mass(spec.particle.density, r);
         return ContactModelOf<physics::LinearSpringDashpot>{
-            physics::make_params(particle, particle, 0.5 * m),
-            physics::make_params(particle, wall, m, physics::PairKind::particle_wall)};
+            physics::single_species(physics::make_params(particle, particle, 0.5 * m)),
+            {physics::make_params(particle, wall, m, physics::PairKind::particle_wall)}};
     } catch (const std::invalid_argument& e) {
         throw io::CaseError(std::string("contact: ") + e.what());
     }
@@ -50,20 +53,26 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
 
 namespace {
 
-/// dt <= k_max_dt_fraction x m* / c_max for two of the smallest beads the case inserts: the
-/// explicit step must resolve the viscous relaxation of a bridge at its cut-off (m* / c ∝ r).
+/// dt <= k_max_dt_fraction x m* / c_max for two of the smallest beads of each species that takes
+/// part in bridges (the whole case without [[species]] tables): the explicit step must resolve
+/// the viscous relaxation of a bridge at its cut-off (m* / c ∝ r).
 void check_viscous_time_step(const io::SimulationSpec& spec, const physics::ViscousBridgeParams& viscous)
 {
-    const double r = io::radius_distribution(spec).min_radius();
-    const double m_eff = 0.5 * solid_sphere_mass(spec.particle.density, r);
-    const double t_v = m_eff / physics::viscous_damping_bound(viscous, physics::viscous_radius(r, r));
-    if (spec.time.dt > io::k_max_dt_fraction * t_v) {
-        std::ostringstream m;
-        m << "'time.dt' = " << spec.time.dt << " s is larger than " << io::k_max_dt_fraction << " x the viscous time m*/c = "
-          << std::setprecision(4) << t_v << " s of the bridges of particles of radius " << r
-          << " m (c = 6 pi eta R*^2 / s_min with 'liquid.viscosity' = " << viscous.viscosity
-          << " Pa s, 'liquid.viscous_min_separation' = " << viscous.min_separation << " m)";
-        throw io::CaseError(m.str());
+    for (std::size_t k = 0; k < io::species_count(spec); ++k) {
+        if (!spec.species.empty() && !spec.species[k].bridges) continue;
+        const io::SimulationSpec one = io::species_view(spec, k);
+        const double r = io::radius_distribution(one).min_radius();
+        const double m_eff = 0.5 * solid_sphere_mass(one.particle.density, r);
+        const double t_v = m_eff / physics::viscous_damping_bound(viscous, physics::viscous_radius(r, r));
+        if (spec.time.dt > io::k_max_dt_fraction * t_v) {
+            std::ostringstream m;
+            m << "'time.dt' = " << spec.time.dt << " s is larger than " << io::k_max_dt_fraction
+              << " x the viscous time m*/c = " << std::setprecision(4) << t_v << " s of the bridges of particles of radius "
+              << r << " m" << (spec.species.empty() ? "" : " (species[" + std::to_string(k) + "])")
+              << " (c = 6 pi eta R*^2 / s_min with 'liquid.viscosity' = " << viscous.viscosity
+              << " Pa s, 'liquid.viscous_min_separation' = " << viscous.min_separation << " m)";
+            throw io::CaseError(m.str());
+        }
     }
 }
 

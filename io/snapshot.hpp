@@ -81,6 +81,7 @@ struct SnapshotInfo {
     double dt = 0.0;
     double wall_angle = 0.0;
     std::string case_text;
+    bool with_species = false;  ///< the case has [[species]] tables: /particles/species is written
     SnapshotWalls walls;
 };
 

@@ -28,6 +28,8 @@ struct FieldEntry {
     const char* type;      ///< XDMF AttributeType
     int components;
     const char* number;    ///< XDMF NumberType
+    int precision = 8;     ///< bytes per number
+    bool species_only = false;  ///< written by runs with [[species]] tables only (with_species_only)
 };
 
 /// The snapshot's values that are not store fields (io/snapshot.hpp, SnapshotDerived).
@@ -43,9 +45,11 @@ constexpr FieldEntry k_derived_fields[] = {
 template <class T>
 FieldEntry stored_field(const FieldInfo& f, const std::vector<T>&)
 {
-    if constexpr (std::is_same_v<T, Vec3>) return {f.name, "Vector", 3, "Float"};
-    else if constexpr (std::is_same_v<T, GlobalId>) return {f.name, "Scalar", 1, "Int"};
-    else return {f.name, "Scalar", 1, "Float"};
+    const bool species_only = (f.policies & with_species_only) != 0;
+    if constexpr (std::is_same_v<T, Vec3>) return {f.name, "Vector", 3, "Float", 8, species_only};
+    else if constexpr (std::is_same_v<T, GlobalId>) return {f.name, "Scalar", 1, "Int", 8, species_only};
+    else if constexpr (std::is_same_v<T, std::uint8_t>) return {f.name, "Scalar", 1, "UChar", 1, species_only};
+    else return {f.name, "Scalar", 1, "Float", 8, species_only};
 }
 
 /// The attributes of every frame: the in_snapshot fields of the particle registry but the
@@ -67,15 +71,16 @@ std::string dims(std::uint64_t n, int components)
 }
 
 std::string data_item(const std::string& file, const char* path, std::uint64_t rows, int components,
-                      const char* number)
+                      const char* number, int precision = 8)
 {
     return std::string("<DataItem Dimensions=\"") + dims(rows, components) + "\" NumberType=\"" + number +
-           "\" Precision=\"8\" Format=\"HDF\">" + file + ":" + path + "</DataItem>";
+           "\" Precision=\"" + std::to_string(precision) + "\" Format=\"HDF\">" + file + ":" + path + "</DataItem>";
 }
 
-std::string data_item(const XdmfFrame& f, const char* dataset, int components, const char* number)
+std::string data_item(const XdmfFrame& f, const char* dataset, int components, const char* number, int precision = 8)
 {
-    return data_item(f.file, (std::string("/particles/") + dataset).c_str(), f.particles, components, number);
+    return data_item(f.file, (std::string("/particles/") + dataset).c_str(), f.particles, components, number,
+                     precision);
 }
 
 std::string text_to_file(const std::string& path, const std::string& text)
@@ -101,70 +106,82 @@ std::string number_text(double x)
     return buf;
 }
 
-}  // namespace
-
-std::string xdmf_text(const std::vector<XdmfFrame>& frames)
+/// An XDMF 3 document of one temporal collection `name` holding `grids` (the grids' text).
+std::string temporal_document(const char* comment, const char* name, const std::string& grids)
 {
-    const std::vector<FieldEntry> attributes = attribute_fields();
     std::string x;
     x += "<?xml version=\"1.0\" ?>\n";
-    x += "<!-- wetdem snapshot series: open this file in ParaView (Xdmf3 reader); data in the .h5 files beside it -->\n";
+    x += std::string("<!-- ") + comment + " -->\n";
     x += "<Xdmf Version=\"3.0\">\n";
     x += "  <Domain>\n";
-    x += "    <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const XdmfFrame& f : frames) {
-        x += "      <Grid Name=\"step_" + std::to_string(f.step) + "\" GridType=\"Uniform\">\n";
-        x += "        <Time Value=\"" + number_text(f.time) + "\"/>\n";
-        x += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(f.particles) +
-             "\" NodesPerElement=\"1\">\n";
-        x += "          " + data_item(f, "vertex", 1, "Int") + "\n";
-        x += "        </Topology>\n";
-        x += "        <Geometry GeometryType=\"XYZ\">\n";
-        x += "          " + data_item(f, k_geometry, 3, "Float") + "\n";
-        x += "        </Geometry>\n";
-        for (const FieldEntry& e : attributes) {
-            x += std::string("        <Attribute Name=\"") + e.name + "\" AttributeType=\"" + e.type + "\" Center=\"Node\">\n";
-            x += "          " + data_item(f, e.name, e.components, e.number) + "\n";
-            x += "        </Attribute>\n";
-        }
-        x += "      </Grid>\n";
-    }
+    x += std::string("    <Grid Name=\"") + name + "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    x += grids;
     x += "    </Grid>\n";
     x += "  </Domain>\n";
     x += "</Xdmf>\n";
     return x;
 }
 
-std::string walls_xdmf_text(const std::vector<XdmfFrame>& frames)
+/// One Attribute element around a DataItem.
+std::string attribute(const char* name, const char* type, const char* center, const std::string& item)
+{
+    return std::string("        <Attribute Name=\"") + name + "\" AttributeType=\"" + type + "\" Center=\"" + center +
+           "\">\n          " + item + "\n        </Attribute>\n";
+}
+
+/// One Uniform grid of a temporal collection: its time, topology (attributes text and
+/// connectivity item), geometry item and attributes.
+std::string uniform_grid(const std::string& name, double time, const std::string& topology,
+                         const std::string& connectivity, const std::string& geometry, const std::string& attributes)
 {
     std::string x;
-    x += "<?xml version=\"1.0\" ?>\n";
-    x += "<!-- wetdem walls over time: open this file in ParaView (Xdmf3 reader) together with snapshots.xmf -->\n";
-    x += "<Xdmf Version=\"3.0\">\n";
-    x += "  <Domain>\n";
-    x += "    <Grid Name=\"walls\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    x += "      <Grid Name=\"" + name + "\" GridType=\"Uniform\">\n";
+    x += "        <Time Value=\"" + number_text(time) + "\"/>\n";
+    x += "        <Topology " + topology + ">\n";
+    x += "          " + connectivity + "\n";
+    x += "        </Topology>\n";
+    x += "        <Geometry GeometryType=\"XYZ\">\n";
+    x += "          " + geometry + "\n";
+    x += "        </Geometry>\n";
+    x += attributes;
+    x += "      </Grid>\n";
+    return x;
+}
+
+}  // namespace
+
+std::string xdmf_text(const std::vector<XdmfFrame>& frames)
+{
+    const std::vector<FieldEntry> attributes = attribute_fields();
+    std::string grids;
+    for (const XdmfFrame& f : frames) {
+        std::string fields;
+        for (const FieldEntry& e : attributes)
+            if (!e.species_only || f.species)
+                fields += attribute(e.name, e.type, "Node", data_item(f, e.name, e.components, e.number, e.precision));
+        grids += uniform_grid("step_" + std::to_string(f.step), f.time,
+                              "TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(f.particles) +
+                                  "\" NodesPerElement=\"1\"",
+                              data_item(f, "vertex", 1, "Int"), data_item(f, k_geometry, 3, "Float"), fields);
+    }
+    return temporal_document("wetdem snapshot series: open this file in ParaView (Xdmf3 reader); data in the .h5 files beside it",
+                             "particles", grids);
+}
+
+std::string walls_xdmf_text(const std::vector<XdmfFrame>& frames)
+{
+    std::string grids;
     for (const XdmfFrame& f : frames) {
         if (f.wall_triangles == 0) continue;
-        x += "      <Grid Name=\"walls_" + std::to_string(f.step) + "\" GridType=\"Uniform\">\n";
-        x += "        <Time Value=\"" + number_text(f.time) + "\"/>\n";
-        x += "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" + std::to_string(f.wall_triangles) + "\">\n";
-        x += "          " + data_item(f.file, "/walls/triangles", f.wall_triangles, 3, "Int") + "\n";
-        x += "        </Topology>\n";
-        x += "        <Geometry GeometryType=\"XYZ\">\n";
-        x += "          " + data_item(f.file, "/walls/vertices", f.wall_vertices, 3, "Float") + "\n";
-        x += "        </Geometry>\n";
-        x += "        <Attribute Name=\"wall\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-        x += "          " + data_item(f.file, "/walls/wall", f.wall_triangles, 1, "Int") + "\n";
-        x += "        </Attribute>\n";
-        x += "        <Attribute Name=\"position\" AttributeType=\"Vector\" Center=\"Node\">\n";
-        x += "          " + data_item(f.file, "/walls/vertices", f.wall_vertices, 3, "Float") + "\n";
-        x += "        </Attribute>\n";
-        x += "      </Grid>\n";
+        const std::string vertices = data_item(f.file, "/walls/vertices", f.wall_vertices, 3, "Float");
+        grids += uniform_grid("walls_" + std::to_string(f.step), f.time,
+                              "TopologyType=\"Triangle\" NumberOfElements=\"" + std::to_string(f.wall_triangles) + "\"",
+                              data_item(f.file, "/walls/triangles", f.wall_triangles, 3, "Int"), vertices,
+                              attribute("wall", "Scalar", "Cell", data_item(f.file, "/walls/wall", f.wall_triangles, 1, "Int")) +
+                                  attribute("position", "Vector", "Node", vertices));
     }
-    x += "    </Grid>\n";
-    x += "  </Domain>\n";
-    x += "</Xdmf>\n";
-    return x;
+    return temporal_document("wetdem walls over time: open this file in ParaView (Xdmf3 reader) together with snapshots.xmf",
+                             "walls", grids);
 }
 
 std::string write_xdmf(const std::string& path, const std::vector<XdmfFrame>& frames)
@@ -197,7 +214,8 @@ std::vector<XdmfFrame> scan_snapshot_frames(const std::string& dir, std::int64_t
         // snapshots before format 3 have no wall grid
         const auto wall_vertices = h5::read_uint_attribute(file.get(), "wall_vertices");
         const auto wall_triangles = h5::read_uint_attribute(file.get(), "wall_triangles");
-        frames.push_back({name, *step, *time, *n, wall_vertices.value_or(0), wall_triangles.value_or(0)});
+        frames.push_back({name, *step, *time, *n, h5::exists(file.get(), "particles/species"), wall_vertices.value_or(0),
+                          wall_triangles.value_or(0)});
     }
     std::sort(frames.begin(), frames.end(), [](const XdmfFrame& a, const XdmfFrame& b) { return a.step < b.step; });
     return frames;

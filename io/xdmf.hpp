@@ -16,6 +16,7 @@ struct XdmfFrame {
     std::int64_t step = 0;
     double time = 0.0;           ///< s
     std::uint64_t particles = 0; ///< number of points
+    bool species = false;        ///< the file has /particles/species (a run with [[species]] tables)
     std::uint64_t wall_vertices = 0;   ///< of its wall grid (/walls; 0: none)
     std::uint64_t wall_triangles = 0;
 };

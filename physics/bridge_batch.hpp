@@ -10,6 +10,7 @@
 // one alone (the bits of a run without the viscous force). Each bridge on its own, so the bits
 // are those of one bridge evaluated alone.
 #include "physics/liquid_bridge.hpp"
+#include "physics/species_pairs.hpp"
 #include "physics/staged_columns.hpp"
 
 #include <cmath>
@@ -38,14 +39,16 @@ public:
     }
 };
 
-/// The loop of evaluate_bridges, with or without the viscous force.
-template <bool Viscous>
-void evaluate_bridges_loop(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
+/// The loop of evaluate_bridges_with, with or without the viscous force; params_of(k): bridge
+/// k's parameters (physics/species_pairs.hpp; the species pair's contact angle).
+template <bool Viscous, class ParamsOf>
+void evaluate_bridges_loop(BridgeBatch& b, ParamsOf params_of) noexcept
 {
     const std::size_t n = b.size();
     const StagedView<BridgeColumns> col = b.view();
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
+        const LiquidBridgeParams& liquid = params_of(k);
         const Lane3<double> d = col.get(column::d{}, k);
         const double r_i = col.get(column::radius_i{}, k), r_j = col.get(column::radius_j{}, k);
         const double volume = col.get(column::bridge_volume{}, k);
@@ -68,13 +71,22 @@ void evaluate_bridges_loop(BridgeBatch& b, const LiquidBridgeParams& liquid) noe
     return liquid.viscous.viscosity > 0.0;
 }
 
-/// Fills force_on_first and ruptures of every bridge of the batch (see the header).
+/// Fills force_on_first and ruptures of every bridge of the batch (see the header); params_of(k)
+/// as evaluate_bridges_loop's; `viscous`: whether they exert a viscous force (one liquid, so the
+/// same for every species pair).
+template <class ParamsOf>
+void evaluate_bridges_with(BridgeBatch& b, ParamsOf params_of, bool viscous) noexcept
+{
+    if (viscous)
+        evaluate_bridges_loop<true>(b, params_of);
+    else
+        evaluate_bridges_loop<false>(b, params_of);
+}
+
+/// The same with one set of parameters for every bridge.
 inline void evaluate_bridges(BridgeBatch& b, const LiquidBridgeParams& liquid) noexcept
 {
-    if (has_viscous_force(liquid))
-        evaluate_bridges_loop<true>(b, liquid);
-    else
-        evaluate_bridges_loop<false>(b, liquid);
+    evaluate_bridges_with(b, SameParams<LiquidBridgeParams>{liquid}, has_viscous_force(liquid));
 }
 
 }  // namespace wetdem::physics
