@@ -43,6 +43,16 @@ target_compile_options(wetdem_flags INTERFACE -Wall -Wextra -Wpedantic -ffp-cont
                        -fno-trapping-math
                        $<$<BOOL:${WETDEM_NATIVE}>:-march=native> $<$<BOOL:${WETDEM_AVX2}>:-mavx2>)
 target_include_directories(wetdem_flags INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+# Precompiled Eigen headers: core/vec3.hpp brings <Eigen/Core> and <Eigen/Geometry> into every
+# source file, and parsing them took about 2 s of each file's compile time (of ~3-6 s), in the
+# Release and the sanitizer build alike. Each target that links wetdem_flags compiles them once
+# and every one of its files starts from that image. The object code is the same with or
+# without (scripts/same_bits gives the same bits); OFF builds the plain way.
+option(WETDEM_PCH "precompile the Eigen headers (and Catch2's in the tests)" ON)
+target_link_libraries(wetdem_flags INTERFACE Eigen3::Eigen)
+if(WETDEM_PCH)
+  target_precompile_headers(wetdem_flags INTERFACE <Eigen/Core> <Eigen/Geometry>)
+endif()
 # -fno-sanitize-recover=all: the first UBSan report aborts the process (by default UBSan prints
 # "runtime error:" and carries on), so any report fails the test that triggered it (scripts/sanitize).
 if(WETDEM_SANITIZE)

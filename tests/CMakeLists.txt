@@ -9,17 +9,21 @@ target_link_libraries(unit_tests PRIVATE catch_mpi_main wetdem_drivers)
 target_compile_definitions(unit_tests PRIVATE WETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WETDEM_EXECUTABLE="$<TARGET_FILE:wetdem>")
 add_dependencies(unit_tests wetdem)
+if(WETDEM_PCH)  # about 1 s of every test file's compile time (see WETDEM_PCH at the top)
+  target_precompile_headers(unit_tests PRIVATE <catch2/catch.hpp>)
+endif()
 
 # Tests without the [mpi] tag run once, on one rank; [mpi] tests run on 1, 2, 3 and 4 ranks.
 set(_mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 add_test(NAME serial COMMAND ${_mpirun} 1 $<TARGET_FILE:unit_tests> "~[mpi]~[.]")
 foreach(np 1 2 3 4)
   add_test(NAME mpi_np${np} COMMAND ${_mpirun} ${np} --oversubscribe $<TARGET_FILE:unit_tests> "[mpi]~[.]")
+  set_tests_properties(mpi_np${np} PROPERTIES PROCESSORS ${np})
 endforeach()
 # Self-test of the runner: a CHECK failing on rank 1 only must fail the whole run.
 add_test(NAME runner_detects_failure_on_one_rank
          COMMAND ${_mpirun} 2 --oversubscribe $<TARGET_FILE:unit_tests> "[fail_rank1]")
-set_tests_properties(runner_detects_failure_on_one_rank PROPERTIES
+set_tests_properties(runner_detects_failure_on_one_rank PROPERTIES PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "\\[catch-mpi\\] FAILED on 1 of 2 ranks")
 
 set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -314,12 +318,24 @@ add_test(NAME io4_restart_bad_files
                  --out ${_io4_out}/bad)
 set_tests_properties(io4_restart_bad_files PROPERTIES FIXTURES_SETUP io4_bad_files PROCESSORS 2)
 list(APPEND _io4_tests io4_restart_bad_files)
+# _lock_output_dir(TEST ARGS...): refused runs that share an --out directory (they are refused
+# before writing, but a run takes that directory's lock first) never run at the same time under
+# ctest --parallel: the directory is the test's RESOURCE_LOCK.
+function(_lock_output_dir test)
+  list(FIND ARGN --out _at)
+  if(_at GREATER_EQUAL 0)
+    math(EXPR _at "${_at} + 1")
+    list(GET ARGN ${_at} _dir)
+    set_tests_properties(${test} PROPERTIES RESOURCE_LOCK "${_dir}")
+  endif()
+endfunction()
 function(_io4_error_test name np expected)
   add_test(NAME io4_restart_error_${name}_np${np}
            COMMAND ${_io4_dir}/expect_error.sh "${expected}" -- ${MPIEXEC_EXECUTABLE} -n ${np} --oversubscribe
                    $<TARGET_FILE:wetdem> ${ARGN})
   set_tests_properties(io4_restart_error_${name}_np${np} PROPERTIES FIXTURES_REQUIRED io4_bad_files PROCESSORS ${np}
                        PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+  _lock_output_dir(io4_restart_error_${name}_np${np} ${ARGN})
   set(_io4_tests ${_io4_tests} io4_restart_error_${name}_np${np} PARENT_SCOPE)
 endfunction()
 foreach(_np 1 2 3)
@@ -373,6 +389,7 @@ function(_edges_error_test name np expected)
                    $<TARGET_FILE:wetdem> ${ARGN})
   set_tests_properties(edges_error_${name}_np${np} PROPERTIES PROCESSORS ${np}
                        PASS_REGULAR_EXPRESSION "expect_error.sh: OK: wetdem: error: ")
+  _lock_output_dir(edges_error_${name}_np${np} ${ARGN})
   set(_edges_tests ${_edges_tests} edges_error_${name}_np${np} PARENT_SCOPE)
 endfunction()
 foreach(_np 1 3)
