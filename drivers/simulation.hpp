@@ -182,7 +182,7 @@ private:
     physics::PairResults pair_results_;
     physics::StateBatch wall_batch_;  // scratch of add_wall_forces
     std::optional<physics::LiquidBridgeParams> liquid_;
-    physics::SpeciesPairTable<physics::LiquidBridgeParams> liquid_pairs_;  // per species pair (wet runs)
+    physics::BridgeParamsTable liquid_pairs_;  // per species pair (wet runs)
     std::optional<physics::WallBridgeParams> wall_bridges_;
     std::vector<physics::WallBridgeParams> wall_bridges_species_;  // per species (one: *wall_bridges_)
     std::vector<physics::BridgeEvent> events_;

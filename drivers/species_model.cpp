@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace wetdem::drivers {
 
@@ -108,10 +109,9 @@ ContactModel make_species_contact_model(const io::SimulationSpec& spec)
         });
 }
 
-physics::SpeciesPairTable<physics::LiquidBridgeParams> make_species_liquid_model(const io::SimulationSpec& spec,
-                                                                                 const physics::LiquidBridgeParams& base)
+physics::BridgeParamsTable make_species_liquid_model(const io::SimulationSpec& spec, const physics::LiquidBridgeParams& base)
 {
-    if (spec.species.empty()) return physics::single_species(base);
+    if (spec.species.empty()) return physics::bridge_params_table(physics::single_species(base));
     const std::size_t n = spec.species.size();
     physics::SpeciesPairTable<physics::LiquidBridgeParams> table{n, std::vector<physics::LiquidBridgeParams>(n * n)};
     const double sigma = spec.liquid.surface_tension;
@@ -123,7 +123,7 @@ physics::SpeciesPairTable<physics::LiquidBridgeParams> make_species_liquid_model
                 theta_a = theta_b = o->contact_angle_deg * k_pi / 180.0;
             table.values[a * n + b] = physics::mixed_bridge_params(base, sigma, theta_a, theta_b);
         }
-    return table;
+    return physics::bridge_params_table(std::move(table));
 }
 
 }  // namespace wetdem::drivers

@@ -19,6 +19,7 @@
 // law's collision time and the damping follow).
 #include "drivers/contact_model.hpp"
 #include "io/case_spec.hpp"
+#include "physics/bridge_batch.hpp"
 #include "physics/liquid_bridge.hpp"
 #include "physics/species_pairs.hpp"
 
@@ -27,9 +28,9 @@ namespace wetdem::drivers {
 /// The contact model of a case with [[species]] tables. \pre !spec.species.empty()
 [[nodiscard]] ContactModel make_species_contact_model(const io::SimulationSpec& spec);
 
-/// The bridge parameters per species pair of a wet case; `base` the case's (make_liquid_model).
-/// Without [[species]] tables, a table of one holding `base`.
-[[nodiscard]] physics::SpeciesPairTable<physics::LiquidBridgeParams>
-make_species_liquid_model(const io::SimulationSpec& spec, const physics::LiquidBridgeParams& base);
+/// The bridge parameters per species pair of a wet case, with their viscous flag; `base` the
+/// case's (make_liquid_model). Without [[species]] tables, a table of one holding `base`.
+[[nodiscard]] physics::BridgeParamsTable make_species_liquid_model(const io::SimulationSpec& spec,
+                                                                   const physics::LiquidBridgeParams& base);
 
 }  // namespace wetdem::drivers

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 namespace wetdem::physics {
 
@@ -69,6 +70,20 @@ void evaluate_bridges_loop(BridgeBatch& b, ParamsOf params_of) noexcept
 [[nodiscard]] inline bool has_viscous_force(const LiquidBridgeParams& liquid) noexcept
 {
     return liquid.viscous.viscosity > 0.0;
+}
+
+/// The bridges' parameters per species pair (physics/species_pairs.hpp), with whether they exert
+/// a viscous force: one liquid, so the same for every pair, decided once when the table is built
+/// (bridge_params_table) rather than per block of bridges.
+struct BridgeParamsTable : SpeciesPairTable<LiquidBridgeParams> {
+    bool viscous = false;  ///< has_viscous_force of every entry
+};
+
+/// `table` with its viscous flag. \pre !table.values.empty()
+[[nodiscard]] inline BridgeParamsTable bridge_params_table(SpeciesPairTable<LiquidBridgeParams> table)
+{
+    const bool viscous = has_viscous_force(table.first());
+    return {std::move(table), viscous};
 }
 
 /// Fills force_on_first and ruptures of every bridge of the batch (see the header); params_of(k)

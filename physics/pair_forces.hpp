@@ -156,13 +156,9 @@ inline void add_capillary_force(const BridgeBatch& bridges, std::size_t b, Bridg
 
 /// The capillary forces of a block of bridges: one set of parameters, or each bridge's species
 /// pair's (rows[k]).
-inline void evaluate_bridge_block(BridgeBatch& bridges, const SpeciesPairTable<LiquidBridgeParams>& liquid,
-                                  const PairRow* rows) noexcept
+inline void evaluate_bridge_block(BridgeBatch& bridges, const BridgeParamsTable& liquid, const PairRow* rows) noexcept
 {
-    if (liquid.single()) evaluate_bridges(bridges, liquid.first());
-    else
-        evaluate_bridges_with(bridges, TabledParams<LiquidBridgeParams>{liquid.values.data(), rows},
-                              has_viscous_force(liquid.first()));
+    with_block_params(liquid.values, rows, [&](auto params_of) { evaluate_bridges_with(bridges, params_of, liquid.viscous); });
 }
 
 /// 1c, one block of touching pairs: staged, the law, the springs back to the histories, the
@@ -173,7 +169,7 @@ inline void evaluate_bridge_block(BridgeBatch& bridges, const SpeciesPairTable<L
 template <class Law>
 void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
                     const SpeciesPairTable<typename Law::Params>& params,
-                    const SpeciesPairTable<LiquidBridgeParams>* liquid, double dt, ContactBatch& batch,
+                    const BridgeParamsTable* liquid, double dt, ContactBatch& batch,
                     BridgeBatch& bridges)
 {
     const bool one_species = params.single();
@@ -188,8 +184,7 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
         batch.stage(k, to_lane(Vec3(a.v[i] - a.v[j])), to_lane(a.omega[i]), to_lane(a.omega[j]), a.radius[i], a.radius[j],
                     a.mass[i], a.mass[j], to_lane(h.tangential_spring), to_lane(h.rolling_spring));
     }
-    if (one_species) evaluate_contacts<Law>(batch, SameParams<typename Law::Params>{params.first()}, dt);
-    else evaluate_contacts<Law>(batch, TabledParams<typename Law::Params>{params.values.data(), rows}, dt);
+    with_block_params(params.values, rows, [&](auto params_of) { evaluate_contacts<Law>(batch, params_of, dt); });
     std::uint8_t wet[k_pair_block];
     bridges.clear(liquid != nullptr ? k_pair_block : 0);
     for (std::size_t k = 0; k < count; ++k) {
@@ -217,11 +212,11 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
 /// 1d, one block of bridged pairs that are apart: the capillary force (and the viscous one, if
 /// any) alone (zero where the bridge ruptures, which records its event).
 inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std::size_t count,
-                               const SpeciesPairTable<LiquidBridgeParams>& liquid, BridgeBatch& bridges)
+                               const BridgeParamsTable& liquid, BridgeBatch& bridges)
 {
     PairRow rows[k_pair_block];
     bridges.clear(k_pair_block);
-    const bool viscous = has_viscous_force(liquid.first());
+    const bool viscous = liquid.viscous;
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
         if (!liquid.single()) rows[k] = liquid.row(a.species[i], a.species[j]);
@@ -248,7 +243,7 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
                     const SpeciesPairTable<typename Law::Params>& params,
-                    const SpeciesPairTable<LiquidBridgeParams>* liquid, double dt,
+                    const BridgeParamsTable* liquid, double dt,
                     std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events,
                     const std::function<void()>& between = {})
 {

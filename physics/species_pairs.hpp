@@ -54,4 +54,18 @@ struct TabledParams {
     [[nodiscard]] const P& any() const noexcept { return table[0]; }
 };
 
+/// Calls f once with the parameters of a block's items: SameParams of the one entry when `values`
+/// holds one (one species: no lookup per item), else TabledParams of values through rows (item
+/// k's entry values[rows[k]]). `values`: a SpeciesPairTable's n x n entries (rows from row()), or
+/// one entry per species (rows: the species indices). The pair loops and the wall loop all
+/// dispatch through here.
+template <class P, class F>
+void with_block_params(const std::vector<P>& values, const PairRow* rows, F&& f)
+{
+    if (values.size() == 1)
+        f(SameParams<P>{values.front()});
+    else
+        f(TabledParams<P>{values.data(), rows});
+}
+
 }  // namespace wetdem::physics

@@ -85,7 +85,6 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std
     // in blocks of k_wall_block candidates, so that a block's columns stay in the first cache
     // levels; the forces are added in candidate order all the same
     constexpr std::size_t k_wall_block = 256;
-    const bool one_species = per_species.size() == 1;
     PairRow rows[k_wall_block];
     for (std::size_t begin = 0; begin < candidates.size(); begin += k_wall_block) {
         const std::size_t end = std::min(candidates.size(), begin + k_wall_block);
@@ -98,10 +97,7 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std
             rows[scratch.size()] = s.species[c.particle];
             scratch.add(static_cast<std::uint32_t>(k), state, to_lane(h.tangential_spring), to_lane(h.rolling_spring));
         }
-        if (one_species)
-            evaluate_states<Law>(scratch, SameParams<typename Law::Params>{per_species.front()}, dt);
-        else
-            evaluate_states<Law>(scratch, TabledParams<typename Law::Params>{per_species.data(), rows}, dt);
+        with_block_params(per_species, rows, [&](auto params_of) { evaluate_states<Law>(scratch, params_of, dt); });
         for (std::size_t k = 0; k < scratch.size(); ++k) {
             const WallCandidate& c = candidates[scratch.tag[k]];
             WallHistory& h = s.wall_history[c.particle][c.wall];
