@@ -21,13 +21,14 @@
 namespace wetdem::physics {
 
 /// The bridge parameters of a pair of contact angles theta_i, theta_j (rad); the other
-/// parameters (beta, V_max, V_min, C_D) are those of `base`. Equal angles give exactly
-/// make_liquid_bridge_params(sigma, theta, ...).
+/// parameters (beta, V_max, V_min, C_D, the viscous force's) are those of `base`. Equal angles
+/// give exactly make_liquid_bridge_params(sigma, theta, ...).
 [[nodiscard]] inline LiquidBridgeParams mixed_bridge_params(const LiquidBridgeParams& base, double sigma, double theta_i,
                                                             double theta_j) noexcept
 {
     if (theta_i == theta_j)
-        return make_liquid_bridge_params(sigma, theta_i, base.beta, base.v_max_absolute, base.v_min, base.distribution);
+        return make_liquid_bridge_params(sigma, theta_i, base.beta, base.v_max_absolute, base.v_min, base.distribution,
+                                         base.viscous);
     LiquidBridgeParams p = base;
     const double theta = 0.5 * (theta_i + theta_j);
     const double factor = 1.0 + 0.5 * theta;

@@ -17,8 +17,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <mpi.h>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace wetdem;
 
@@ -90,6 +95,41 @@ TEST_CASE("The linear law's species pairs take k_n from the mean collision time 
     CHECK(m2.particle.of(0, 1).normal_stiffness == 5e3);
 }
 
+TEST_CASE("A [[pair]] E*, G* or k_n too stiff for the time step is refused, naming its key", "[drivers]")
+{
+    // the pair's contact time: Hertz-Mindlin, the shorter Rayleigh time of the two species'
+    // smallest beads (both 1 mm) x sqrt(rule / given); linear, pi sqrt(m*/k_n) of those beads.
+    // dt = 2.5 us must stay within 0.2 of it: the largest values allowed follow.
+    const io::SimulationSpec spec = io::load_case(k_species_case, {});
+    const double dt = spec.time.dt, t_max = dt / io::k_max_dt_fraction;
+    const double t_r = std::min(rayleigh_time(1e-3, 2500.0, 63e6, 0.21), rayleigh_time(1e-3, 7800.0, 200e6, 0.3));
+    const physics::Material glass = drivers::to_material(spec.species[0].particle.material);
+    const physics::Material steel = drivers::to_material(spec.species[1].particle.material);
+    const double e_max = physics::effective_youngs_modulus(glass, steel) * (t_r / t_max) * (t_r / t_max);
+    const double g_max = physics::effective_shear_modulus(glass, steel) * (t_r / t_max) * (t_r / t_max);
+    const double m_glass = solid_sphere_mass(2500.0, 1e-3), m_steel = solid_sphere_mass(7800.0, 1e-3);
+    const double k_max = m_glass * m_steel / (m_glass + m_steel) * (k_pi / t_max) * (k_pi / t_max);
+    const auto model_with = [](std::vector<std::string> sets, const std::string& key, double value) {
+        std::ostringstream line;
+        line << std::setprecision(17) << key << "=" << value;
+        sets.push_back(line.str());
+        return drivers::make_contact_model(io::load_case(k_species_case, sets));
+    };
+    const std::vector<std::string> linear = {"contact.model=linear", "particle.stiffness=1e4"};
+    using Catch::Matchers::Contains;
+    CHECK_NOTHROW(model_with({}, "pair.0.effective_youngs_modulus", 0.99 * e_max));
+    CHECK_THROWS_WITH(model_with({}, "pair.0.effective_youngs_modulus", 1.01 * e_max),
+                      Contains("'pair[0].effective_youngs_modulus'") && Contains("'time.dt' = 2.5e-06 s"));
+    CHECK_NOTHROW(model_with({}, "pair.0.effective_shear_modulus", 0.99 * g_max));
+    CHECK_THROWS_WITH(model_with({}, "pair.0.effective_shear_modulus", 1.01 * g_max),
+                      Contains("'pair[0].effective_shear_modulus'") && Contains("species 'glass' and 'steel'"));
+    CHECK_NOTHROW(model_with(linear, "pair.0.stiffness", 0.99 * k_max));
+    CHECK_THROWS_WITH(model_with(linear, "pair.0.stiffness", 1.01 * k_max), Contains("'pair[0].stiffness'"));
+    // the like pair of the glass given its own rule's E* is held to the glass's own check, which passes
+    const physics::HertzMindlin::Params like = physics::make_params(glass, glass);
+    CHECK_NOTHROW(model_with({"pair.0.species=[\"glass\", \"glass\"]"}, "pair.0.effective_youngs_modulus", like.e_eff));
+}
+
 TEST_CASE("Bridges between species of two contact angles use the mean cosine and the mean angle", "[drivers]")
 {
     const io::SimulationSpec spec = io::load_case(k_species_case, {"species.steel.contact_angle=60", "species.steel.bridges=true"});
@@ -106,6 +146,26 @@ TEST_CASE("Bridges between species of two contact angles use the mean cosine and
     const auto given = drivers::make_species_liquid_model(
         io::load_case(k_species_case, {"species.steel.contact_angle=60", "pair.0.contact_angle=30"}), base);
     CHECK(given.of(0, 1).sigma_cos_theta == sigma * std::cos(degrees(30.0)));
+}
+
+TEST_CASE("With a viscosity the bridges of every species pair exert the viscous force", "[drivers]")
+{
+    // like pairs (equal angles) as well as mixed ones: one liquid, one viscosity and cut-off
+    for (const char* steel_angle : {"20", "60"}) {
+        INFO("steel contact angle " << steel_angle);
+        const io::SimulationSpec spec = io::load_case(
+            k_species_case, {"species.steel.bridges=true", std::string("species.steel.contact_angle=") + steel_angle,
+                             "liquid.viscosity=0.01", "liquid.viscous_min_separation=1e-6"});
+        const physics::LiquidBridgeParams base = *drivers::make_liquid_model(spec);
+        const physics::BridgeParamsTable table = drivers::make_species_liquid_model(spec, base);
+        CHECK(table.viscous);
+        for (const physics::LiquidBridgeParams& pair : table.values) {
+            CHECK(pair.viscous.viscosity == 0.01);
+            CHECK(pair.viscous.min_separation == 1e-6);
+        }
+    }
+    const io::SimulationSpec dry_liquid = io::load_case(k_species_case, {});
+    CHECK_FALSE(drivers::make_species_liquid_model(dry_liquid, *drivers::make_liquid_model(dry_liquid)).viscous);
 }
 
 TEST_CASE("Species are drawn by number or volume fraction, keyed by (seed, id)", "[drivers]")
