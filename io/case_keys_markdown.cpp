@@ -1,6 +1,7 @@
 #include "io/case_keys_markdown.hpp"
 
 #include "io/case_keys.hpp"
+#include "io/species_tables.hpp"
 
 #include <cctype>
 #include <map>
@@ -73,16 +74,42 @@ std::vector<const KeyEntry*> grouped_by_table()
 
 }  // namespace
 
+const char* const k_table_keys_note =
+    "`species[k].<key>` is a key of the k-th `[[species]]` table and `pair[k].<key>` one of the k-th `[[pair]]` "
+    "table (k counted from 0 in file order; errors name them so). On the command line "
+    "`--set species.<k or name>.<key>=value` and `--set pair.<k>.<key>=value` change a table the case has "
+    "(e.g. `--set species.glass.contact_angle=30`, `--set pair.0.friction=0.4`); a `--set` adds no table.";
+
 std::string case_keys_markdown()
 {
     const SimulationSpec defaults;
     std::ostringstream md;
+    const auto row = [&md](const std::string& key, const std::string& type, const std::string& allowed,
+                           const std::string& default_text, const case_detail::KeyDoc& doc) {
+        md << "| `" << key << "` | " << type << " | " << allowed << " | " << default_text << " | " << doc.unit << " | "
+           << doc.meaning << " |\n";
+    };
     md << "| key | type | allowed | default | unit | meaning |\n";
     md << "|---|---|---|---|---|---|\n";
-    for (const KeyEntry* e : grouped_by_table()) {
-        md << "| `" << e->key << "` | " << type_name(e->kind) << " | " << e->allowed << " | " << default_of(*e, defaults)
-           << " | " << e->doc.unit << " | " << e->doc.meaning << " |\n";
+    for (const KeyEntry* e : grouped_by_table()) row(e->key, type_name(e->kind), e->allowed, default_of(*e, defaults), e->doc);
+    // the [[species]] keys: its own, then the flat keys' twins, shown as those (a species' radius
+    // law starts from the defaults, since [init] gives none with species tables; the rest from
+    // [particle] and [liquid])
+    for (const case_detail::SpeciesKey& k : case_detail::species_keys()) {
+        const std::string key = std::string("species[k].") + k.leaf;
+        const case_detail::TableKeyDoc& own = k.own;
+        if (*k.flat == '\0') {
+            row(key, own.type, own.allowed, own.default_text, own.doc);
+            continue;
+        }
+        const KeyEntry& flat = *case_detail::find_entry(k.flat);
+        const bool radius_law = table_of(flat.key) == "init";
+        row(key, type_name(flat.kind), flat.allowed, radius_law ? default_of(flat, defaults) : "`" + flat.key + "`'s",
+            {flat.doc.unit, "species k's `" + flat.key + "`: " + flat.doc.meaning});
     }
+    for (const case_detail::PairKey& k : case_detail::pair_keys())
+        row(std::string("pair[k].") + k.leaf, k.doc.type, k.doc.allowed, k.doc.default_text, k.doc.doc);
+    md << "\n" << k_table_keys_note << "\n";
     return md.str();
 }
 

@@ -6,14 +6,20 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 
 namespace wetdem::io::case_detail {
 namespace {
 
 const std::vector<SpeciesKey> k_species_keys = {
-    {"name", ""},
-    {"fraction", ""},
-    {"bridges", ""},
+    {"name", "", {"string", "a word: no dots, spaces, quotes or brackets, not a number", "none (required)",
+                  {"", "the species' name, unique; `--set species.<name>.<key>=value` reaches its table by it"}}},
+    {"fraction", "", {"number", ">= 0", "`1` for one table, else required",
+                      {"-", "the species' share of a lattice insertion, by number or volume "
+                            "(`init.species_fraction_basis`); the fractions add up to 1"}}},
+    {"bridges", "", {"boolean", "true, false", "`true`",
+                     {"", "whether the species takes part in liquid bridges; false: it holds no film and forms no "
+                          "bridge, ever (`initial_film_fraction` 0)"}}},
     {"density", "particle.density"},
     {"radius", "particle.radius"},
     {"youngs_modulus", "particle.youngs_modulus"},
@@ -37,9 +43,30 @@ const std::vector<SpeciesKey> k_species_keys = {
     {"initial_film_fraction", "liquid.initial_film_fraction"},
 };
 
-const std::vector<std::string> k_pair_keys = {"species",        "restitution",    "friction",
-                                              "rolling_friction", "effective_youngs_modulus",
-                                              "effective_shear_modulus", "stiffness", "contact_angle"};
+const char* const k_rule = "the mixing rule's";
+const std::vector<PairKey> k_pair_keys = {
+    {"species", {}, {"[string, string]", "two species names", "none (required)",
+                     {"", "the pair's two species (one name twice for a like pair); one table per pair"}}},
+    {"restitution", k_half_open_unit, {"number", k_half_open_unit.describe(), k_rule,
+                                       {"-", "the pair's e (rule: the mean of the two species'), the damping calibrated for it"}}},
+    {"friction", k_non_negative, {"number", k_non_negative.describe(), k_rule,
+                                  {"-", "the pair's sliding friction μ_s (rule: the mean)"}}},
+    {"rolling_friction", k_non_negative, {"number", k_non_negative.describe(), k_rule,
+                                          {"-", "the pair's rolling friction μ_r (rule: the mean)"}}},
+    {"effective_youngs_modulus", k_positive,
+     {"number", k_positive.describe(), k_rule,
+      {"Pa", "Hertz–Mindlin: the pair's E* (rule: Johnson's); `time.dt` ≤ 0.2 × the shorter Rayleigh time of the "
+             "two species' smallest beads × √(E*_rule / E*)"}}},
+    {"effective_shear_modulus", k_positive,
+     {"number", k_positive.describe(), k_rule,
+      {"Pa", "Hertz–Mindlin: the pair's G* (rule: Johnson's); `time.dt` checked as for E*, with √(G*_rule / G*)"}}},
+    {"stiffness", k_positive,
+     {"number", k_positive.describe(), k_rule,
+      {"N/m", "linear law: the pair's k_n (rule: from the two species' stiffnesses or collision times); "
+              "`time.dt` ≤ 0.2 π √(m*/k_n), m* of the two species' smallest beads"}}},
+    {"contact_angle", k_contact_angle, {"number", k_contact_angle.describe(), "from the two species' angles",
+                                        {"degrees", "θ of the pair's bridges (rule: physics/mixed_wettability.hpp)"}}},
+};
 
 /// The flat radius keys a species gives instead of [init].
 const char* const k_radius_keys[] = {"radius_distribution", "radius_min", "radius_max", "radius_std",
@@ -52,11 +79,20 @@ std::string key_list(const std::vector<std::string>& keys)
     return out;
 }
 
-std::vector<std::string> species_leaf_names()
+template <class Key>
+std::vector<std::string> leaf_names(const std::vector<Key>& keys)
 {
     std::vector<std::string> out;
-    for (const SpeciesKey& k : k_species_keys) out.push_back(k.leaf);
+    for (const Key& k : keys) out.push_back(k.leaf);
     return out;
+}
+
+/// The bound of [[pair]] key `leaf`. \pre a key of k_pair_keys
+const Bound& pair_bound(const std::string& leaf)
+{
+    for (const PairKey& k : k_pair_keys)
+        if (leaf == k.leaf) return k.bound;
+    throw std::logic_error("no [[pair]] key '" + leaf + "'");
 }
 
 const SpeciesKey* find_species_key(const std::string& leaf)
@@ -138,7 +174,7 @@ void read_one_species(const TomlValue& root, const TomlValue& table, std::size_t
             const SpeciesKey* known = find_species_key(leaf);
             if (known == nullptr)
                 reader.fail(located(value), "unknown key '" + key + "' (a [[species]] table takes " +
-                                                key_list(species_leaf_names()) + ")");
+                                                key_list(leaf_names(k_species_keys)) + ")");
             if (leaf == "name") out.name = reader.string(value, key);
             else if (leaf == "fraction") out.fraction = reader.number(value, key, k_non_negative);
             else if (leaf == "bridges") out.bridges = reader.boolean(value, key);
@@ -200,20 +236,20 @@ void read_one_pair(const TomlValue& table, std::size_t k, SimulationSpec& spec, 
             out.a = std::min(ends[0], ends[1]);
             out.b = std::max(ends[0], ends[1]);
             named = true;
-        } else if (leaf == "restitution") out.restitution = reader.number(value, key, k_half_open_unit);
-        else if (leaf == "friction") out.friction = reader.number(value, key, k_non_negative);
-        else if (leaf == "rolling_friction") out.rolling_friction = reader.number(value, key, k_non_negative);
-        else if (leaf == "contact_angle") out.contact_angle_deg = reader.number(value, key, k_contact_angle);
+        } else if (leaf == "restitution") out.restitution = reader.number(value, key, pair_bound(leaf));
+        else if (leaf == "friction") out.friction = reader.number(value, key, pair_bound(leaf));
+        else if (leaf == "rolling_friction") out.rolling_friction = reader.number(value, key, pair_bound(leaf));
+        else if (leaf == "contact_angle") out.contact_angle_deg = reader.number(value, key, pair_bound(leaf));
         else if (leaf == "effective_youngs_modulus" || leaf == "effective_shear_modulus") {
             if (!hertz) reader.fail(located(value), "'" + key + "' is a Hertz-Mindlin parameter; contact.model = \"linear\" takes 'stiffness'");
             (leaf == "effective_youngs_modulus" ? out.effective_youngs_modulus : out.effective_shear_modulus) =
-                reader.number(value, key, k_positive);
+                reader.number(value, key, pair_bound(leaf));
         } else if (leaf == "stiffness") {
             if (hertz) reader.fail(located(value), "'" + key + "' is a linear-law parameter; Hertz-Mindlin takes "
                                                                 "'effective_youngs_modulus' and 'effective_shear_modulus'");
-            out.stiffness = reader.number(value, key, k_positive);
+            out.stiffness = reader.number(value, key, pair_bound(leaf));
         } else {
-            reader.fail(located(value), "unknown key '" + key + "' (a [[pair]] table takes " + key_list(k_pair_keys) + ")");
+            reader.fail(located(value), "unknown key '" + key + "' (a [[pair]] table takes " + key_list(leaf_names(k_pair_keys)) + ")");
         }
     }
     if (!named) reader.fail(located(table), "'" + self + ".species' is missing: name the pair's two species");
@@ -226,7 +262,7 @@ void read_one_pair(const TomlValue& table, std::size_t k, SimulationSpec& spec, 
 }  // namespace
 
 const std::vector<SpeciesKey>& species_keys() { return k_species_keys; }
-const std::vector<std::string>& pair_keys() { return k_pair_keys; }
+const std::vector<PairKey>& pair_keys() { return k_pair_keys; }
 
 bool is_table_array_key(const std::string& first_part) { return first_part == "species" || first_part == "pair"; }
 

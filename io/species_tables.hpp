@@ -19,16 +19,31 @@
 
 namespace wetdem::io::case_detail {
 
+/// How `wetdem --print-keys` shows a table key that is no flat key's twin
+/// (io/case_keys_markdown.hpp); a twin is shown with its flat key's type, values, unit and meaning.
+struct TableKeyDoc {
+    std::string type;          ///< as the key table's types read: "number", "string", "boolean", ...
+    std::string allowed;       ///< the values accepted, worded as the errors word them
+    std::string default_text;  ///< Markdown: "`true`", or what a missing key stands for
+    KeyDoc doc;                ///< unit and meaning
+};
+
 /// A key of a [[species]] table and the flat key it is read as ("" for the species' own keys:
-/// name, fraction, bridges).
+/// name, fraction, bridges, which `own` documents).
 struct SpeciesKey {
     const char* leaf;
     const char* flat;
+    TableKeyDoc own = {};
 };
 [[nodiscard]] const std::vector<SpeciesKey>& species_keys();
 
-/// The keys of a [[pair]] table.
-[[nodiscard]] const std::vector<std::string>& pair_keys();
+/// A key of a [[pair]] table: the bound of its number (the `species` names have none) and its doc.
+struct PairKey {
+    const char* leaf;
+    Bound bound;
+    TableKeyDoc doc;
+};
+[[nodiscard]] const std::vector<PairKey>& pair_keys();
 
 /// Whether a `--set` key addresses a [[species]] or [[pair]] table (its first part).
 [[nodiscard]] bool is_table_array_key(const std::string& first_part);
