@@ -2,6 +2,7 @@
 #include "drivers/measures.hpp"
 
 #include "core/integrator.hpp"
+#include "io/species_mixture.hpp"
 #include "parallel/comm.hpp"
 #include "physics/liquid_bridge.hpp"
 
@@ -38,6 +39,15 @@ physics::LiquidTally total_liquid(const Simulation& sim)
 }
 
 double liquid_drift(const Simulation& sim) { return sim.liquid_drift(total_liquid(sim)); }
+
+std::vector<std::int64_t> species_particle_counts(const Simulation& sim)
+{
+    std::vector<std::int64_t> counts(io::species_count(sim.spec()), 0);
+    const ParticleStore& s = sim.particles();
+    for (std::size_t i = 0; i < s.num_owned(); ++i) ++counts.at(s.species[i]);
+    parallel::allreduce(counts, parallel::Op::Sum, sim.comm());
+    return counts;
+}
 
 std::vector<std::int64_t> bridge_volume_histogram(const Simulation& sim, int bins)
 {

@@ -33,6 +33,10 @@ namespace wetdem::drivers {
 /// bridges). Collective.
 [[nodiscard]] double mean_bridge_force(const Simulation& sim);
 
+/// Particles of each species (io::species_count of the case; index k the species index) over all
+/// ranks. Collective.
+[[nodiscard]] std::vector<std::int64_t> species_particle_counts(const Simulation& sim);
+
 /// Liquid (film + half of each bridge) and bridge count of each owned particle, in store order
 /// (physics::liquid_per_particle).
 [[nodiscard]] physics::ParticleLiquid liquid_per_particle(const Simulation& sim);

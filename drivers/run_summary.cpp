@@ -4,13 +4,51 @@
 #include "drivers/measures.hpp"
 #include "io/case_file.hpp"
 #include "io/size_distribution.hpp"
+#include "io/species_mixture.hpp"
 #include "parallel/comm.hpp"
 #include "physics/dimensionless.hpp"
 #include "physics/liquid_bridge.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 namespace wetdem::drivers {
+
+namespace {
+
+/// With [[species]] tables, species_<k>_* for each species k: its name, its particles over all
+/// ranks (`counts`), its mean radius, its material (the linear law's stiffness and collision time
+/// with that law), its contact angle, initial film fraction and whether it takes part in bridges.
+void add_species(const io::SimulationSpec& spec, const std::vector<std::int64_t>& counts,
+                 std::vector<io::SummaryEntry>& entries)
+{
+    const std::vector<RadiusDistribution> radii = io::species_radii(spec);
+    for (std::size_t k = 0; k < spec.species.size(); ++k) {
+        const io::SpeciesSpec& sp = spec.species[k];
+        const io::MaterialSpec& m = sp.particle.material;
+        const std::string key = "species_" + std::to_string(k) + "_";
+        const auto add = [&](const char* leaf, io::JsonScalar value) { entries.push_back({key + leaf, std::move(value)}); };
+        add("name", sp.name);
+        add("particles", counts[k]);
+        add("mean_radius", radii[k].mean_radius());
+        add("density", sp.particle.density);
+        add("youngs_modulus", m.youngs_modulus);
+        add("poisson_ratio", m.poisson_ratio);
+        add("restitution", m.restitution);
+        add("friction", m.friction);
+        add("rolling_friction", m.rolling_friction);
+        if (spec.contact_model == io::ContactModel::LinearSpringDashpot) {
+            add("stiffness", m.stiffness);
+            add("collision_time", m.collision_time);
+        }
+        add("contact_angle_deg", sp.contact_angle_deg);
+        add("initial_film_fraction", sp.initial_film_fraction);
+        add("bridges", sp.bridges);
+    }
+}
+
+}  // namespace
 
 std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer& observer, const RunFigures& f)
 {
@@ -29,7 +67,7 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
     const bool drum = spec.scenario == io::Scenario::Drum;
     std::string commits;
     for (const std::string& c : f.run_commits) commits += (commits.empty() ? "" : " ") + c;
-    return {
+    std::vector<io::SummaryEntry> entries = {
         // provenance (core/build_info.hpp): the binary that wrote this file, and every binary that
         // advanced the run (restarts included)
         {"wetdem_version", build_info().version},
@@ -80,6 +118,9 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"contact_angle_deg", spec.liquid.contact_angle_deg},
         {"beta", spec.liquid.beta},
         {"distribution_coefficient", spec.liquid.distribution_coefficient},
+        // the viscous bridge force (physics/viscous_bridge.hpp): eta, Pa s (0 = none), and the cut-off s_min, m
+        {"liquid_viscosity", spec.liquid.viscosity},
+        {"viscous_min_separation", spec.liquid.viscous_min_separation},
         // V_max of a pair of beads of the reference radius
         {"bridge_max_volume", wet ? physics::bridge_max_volume(*sim.liquid_params(), physics::bridge_radius(r, r)) : 0.0},
         // liquid
@@ -99,7 +140,10 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"angle_samples", f.angle.samples},
         {"map_window_start", observer.map_window_start()},
         {"map_samples", observer.maps() ? observer.maps()->samples() : std::int64_t{0}},
+        {"species", static_cast<std::int64_t>(io::species_count(spec))},
     };
+    add_species(spec, species_particle_counts(sim), entries);
+    return entries;
 }
 
 }  // namespace wetdem::drivers

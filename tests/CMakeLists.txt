@@ -185,6 +185,23 @@ _cli_error_test(pair_wrong_law "pair[0].stiffness"
                 ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_wrong_law --set pair.0.stiffness=1e4)
 _cli_error_test(pair_restitution "pair[0].restitution"
                 ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_restitution --set pair.0.restitution=1.5)
+# a [[pair]] stiffness too high for the time step (drivers/species_model.cpp), named like the keys
+_cli_error_test(pair_youngs_modulus_dt "'pair[0].effective_youngs_modulus' = 1e+09 Pa makes the contact time"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_youngs_modulus_dt
+                --set pair.0.effective_youngs_modulus=1e9)
+_cli_error_test(pair_shear_modulus_dt "'pair[0].effective_shear_modulus' = 1e+09 Pa makes the contact time"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_shear_modulus_dt
+                --set pair.0.effective_shear_modulus=1e9)
+_cli_error_test(pair_stiffness_dt "'pair[0].stiffness' = 1e+09 N/m makes the contact time"
+                ${_cli_wetdem2} ${_cli_species_case} --out ${_cli_error_out}/pair_stiffness_dt
+                --set contact.model=linear --set particle.stiffness=1e4 --set pair.0.stiffness=1e9)
+# summary.json records the species (name, particles, material, wettability) and the viscous
+# force's eta and s_min (issue #16), on a two-species viscous run of 100 steps and a one-species one
+add_test(NAME summary_species
+         COMMAND /usr/bin/python3 ${_cli_dir}/summary_species.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --wetdem $<TARGET_FILE:wetdem> --source ${PROJECT_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/summary_species)
+set_tests_properties(summary_species PROPERTIES ENVIRONMENT "${_cli_env}" TIMEOUT 120 PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "summary_species.py: OK")
 _cli_error_test(negative_radius "particle.radius"
                 ${_cli_wetdem2} ${_cli_case} --out ${_cli_error_out}/negative_radius --set particle.radius=-1)
 _cli_error_test(bad_rolling_model "wall.rolling_model"
