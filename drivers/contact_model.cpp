@@ -28,7 +28,9 @@ physics::Material to_material(const io::MaterialSpec& m)
     return out;
 }
 
-ContactModel make_contact_model(const io::SimulationSpec& spec)
+namespace {
+
+ContactModel make_analytic_contact_model(const io::SimulationSpec& spec)
 {
     if (!spec.species.empty()) return make_species_contact_model(spec);
     const physics::Material particle = to_material(spec.particle.material), wall = to_material(spec.wall);
@@ -36,7 +38,8 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
         if (spec.contact_model == io::ContactModel::HertzMindlin) {
             return ContactModelOf<physics::HertzMindlin>{
                 physics::single_species(physics::make_params(particle, particle)),
-                {physics::make_params(particle, wall, physics::PairKind::particle_wall)}};
+                {physics::make_params(particle, wall, physics::PairKind::particle_wall)},
+                {}};
         }
         // The linear law's collision time refers to two particles of the case's reference radius
         // (the number-mean radius, io/size_distribution.hpp; m* = m/2) and, for walls, to one
@@ -45,10 +48,31 @@ ContactModel make_contact_model(const io::SimulationSpec& spec)
         const double m = solid_sphere_mass(spec.particle.density, r);
         return ContactModelOf<physics::LinearSpringDashpot>{
             physics::single_species(physics::make_params(particle, particle, 0.5 * m)),
-            {physics::make_params(particle, wall, m, physics::PairKind::particle_wall)}};
+            {physics::make_params(particle, wall, m, physics::PairKind::particle_wall)},
+            {}};
     } catch (const std::invalid_argument& e) {
         throw io::CaseError(std::string("contact: ") + e.what());
     }
+}
+
+}  // namespace
+
+ContactModel make_contact_model(const io::SimulationSpec& spec)
+{
+    ContactModel model = make_analytic_contact_model(spec);
+    for (std::size_t k = 0; k < spec.meshes.size(); ++k) {
+        io::SimulationSpec as_wall = spec;
+        as_wall.wall = spec.meshes[k].material;
+        as_wall.meshes.clear();
+        ContactModel of_mesh;
+        try {
+            of_mesh = make_analytic_contact_model(as_wall);
+        } catch (const io::CaseError& e) {
+            throw io::CaseError("mesh[" + std::to_string(k) + "]: " + e.what());
+        }
+        std::visit([&of_mesh](auto& all) { all.mesh.push_back(std::get<std::decay_t<decltype(all)>>(of_mesh).wall); }, model);
+    }
+    return model;
 }
 
 namespace {

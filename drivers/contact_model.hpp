@@ -20,12 +20,14 @@ struct ContactModelOf {
     using Law = L;
     physics::SpeciesPairTable<typename L::Params> particle;  ///< particle-particle, per species pair
     std::vector<typename L::Params> wall;                     ///< particle-wall, per species
+    std::vector<std::vector<typename L::Params>> mesh;        ///< particle-mesh wall, per mesh, per species
 };
 
 using ContactModel = std::variant<ContactModelOf<physics::HertzMindlin>, ContactModelOf<physics::LinearSpringDashpot>>;
 
 /// Physics parameters of the case's law for particle pairs and particle-wall pairs: one species
-/// (tables of one) without [[species]] tables, else drivers/species_model.hpp.
+/// (tables of one) without [[species]] tables, else drivers/species_model.hpp. A mesh wall takes
+/// the wall parameters the case would have with its material as [wall].
 [[nodiscard]] ContactModel make_contact_model(const io::SimulationSpec& spec);
 
 /// The particle-particle bridge model of a wet case ([liquid] enabled), none for a dry one.

@@ -143,11 +143,14 @@ void RunOutputs::observe()
 
 namespace {
 
-/// The walls drawn at the simulation's time (turned with the drum), as the snapshot keeps them.
+/// The walls drawn at the simulation's time (turned with the drum, the meshes moved), as the snapshot keeps them.
 io::SnapshotWalls snapshot_walls(const Simulation& sim, const io::SimulationSpec& spec)
 {
     const Domain box = make_domain(spec);
-    const physics::WallSurface surface = physics::triangulate_walls(sim.walls(), box.lo, box.hi, sim.wall_angle());
+    physics::WallSurface surface = physics::triangulate_walls(sim.walls(), box.lo, box.hi, sim.wall_angle());
+    for (std::size_t m = 0; m < sim.meshes().size(); ++m)  // the mesh walls at their pose, numbered after the analytic ones
+        physics::append_mesh_surface(surface, sim.meshes()[m].mesh, physics::mesh_pose(sim.meshes()[m].motion, sim.time()),
+                                     static_cast<std::uint32_t>(sim.walls().size() + m));
     io::SnapshotWalls out;
     out.vertices = surface.vertices;
     for (const auto& t : surface.triangles) out.triangles.push_back({t[0], t[1], t[2]});

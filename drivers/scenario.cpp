@@ -1,6 +1,7 @@
 #include "drivers/scenario.hpp"
 
 #include "core/keyed_random.hpp"
+#include "drivers/mesh_walls.hpp"
 #include "io/case_file.hpp"
 #include "io/errors.hpp"
 #include "io/size_distribution.hpp"
@@ -17,8 +18,6 @@ namespace wetdem::drivers {
 namespace {
 
 
-/// How far a sphere may start inside a wall, as a fraction of its radius.
-constexpr double k_max_initial_wall_overlap = 0.1;
 
 /// N = fill x V_container x packing / E[V], E[V] the mean bead volume of the radius distribution
 /// (from its moments, not from the drawn beads), or init.count when it is > 0.
@@ -216,6 +215,7 @@ CellGrid make_grid(const io::SimulationSpec& spec, const Domain& domain, double 
 
 std::vector<physics::Wall> make_walls(const io::SimulationSpec& spec)
 {
+    if (spec.scenario == io::Scenario::Drum && !spec.drum.analytic_walls) return {};  // [[mesh]] walls instead
     if (spec.scenario == io::Scenario::Drum)
         return physics::make_drum_walls(spec.drum.radius, spec.drum.width, !spec.drum.periodic_axis);
     return physics::make_box_walls(spec.box.lo, spec.box.hi, spec.box.periodic, spec.box.wall_velocity);
@@ -235,7 +235,14 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
         const std::vector<double> shares = io::species_number_shares(spec);
         const io::MixtureSizes sizes = io::mixture_sizes(spec);
         const std::int64_t n = particle_count(spec, sizes.mean_volume);
-        const std::vector<Vec3> sites = lattice_sites(spec, sizes.max_radius);
+        std::vector<Vec3> sites = lattice_sites(spec, sizes.max_radius);
+        if (!spec.meshes.empty()) {  // the sites whose bead could touch a mesh wall are left out
+            const double clearance = sizes.max_radius + spec.init.lattice_gap + spec.init.jitter;
+            const std::vector<physics::MeshWall> meshes = make_mesh_walls(spec, clearance);
+            sites.erase(std::remove_if(sites.begin(), sites.end(),
+                                       [&](const Vec3& x) { return touched_mesh(meshes, x, clearance, 0.0) >= 0; }),
+                        sites.end());
+        }
         if (n > static_cast<std::int64_t>(sites.size())) {
             std::ostringstream msg;
             msg << "init.count: " << n << " particles do not fit the " << sites.size()

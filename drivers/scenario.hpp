@@ -10,6 +10,9 @@
 
 namespace wetdem::drivers {
 
+/// How far a sphere may start inside a wall (analytic or mesh), as a fraction of its radius.
+inline constexpr double k_max_initial_wall_overlap = 0.1;
+
 struct Domain {
     Vec3 lo, hi;
     std::array<bool, 3> periodic;

@@ -4,6 +4,7 @@
 #include "core/keyed_random.hpp"
 #include "core/solid_sphere.hpp"
 #include "drivers/measures.hpp"
+#include "drivers/mesh_walls.hpp"
 #include "drivers/scenario.hpp"
 #include "drivers/species_model.hpp"
 #include "parallel/comm.hpp"
@@ -50,7 +51,10 @@ void Simulation::set_up_species()
 
 void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
 {
-    set_up_grid(grid_radius(spec_, max_radius(particles)));
+    const double r_max = grid_radius(spec_, max_radius(particles));
+    set_up_grid(r_max);
+    set_up_meshes(r_max);
+    check_mesh_overlaps(spec_, meshes_, particles);
 
     // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
     // over ranks is the full per-cell count.
@@ -101,6 +105,18 @@ void Simulation::set_up_grid(double r_max)
             bridge_reach = std::max(bridge_reach, physics::rupture_distance(pair, physics::bridge_max_volume(
                                                                                       pair, physics::bridge_radius(r_max, r_max))));
     grid_ = make_grid(spec_, domain, 2.0 * r_max + margin_ + bridge_reach, r_max);
+}
+
+void Simulation::set_up_meshes(double r_max)
+{
+    // the candidates of a binning hold while a particle moves less than the skin from it
+    meshes_ = make_mesh_walls(spec_, r_max + spec_.neighbor.skin);
+}
+
+void Simulation::bin_meshes(std::vector<physics::MeshSlotRecord> carried)
+{
+    if (meshes_.empty()) return;
+    mesh_contacts_.bin(store_, meshes_, spec_.neighbor.skin, time(), std::move(carried));
 }
 
 double Simulation::max_displacement_squared()
@@ -157,6 +173,13 @@ void Simulation::advance()
     } else {
         halo_.start_update(store_);  // finished inside compute_forces, after the owned-owned pairs
         timer_.mark(Phase::Halo);
+        // moved since the binning <= moved since the build now + at the binning (both global maxima)
+        const double moved = std::sqrt(moved2);
+        if (!meshes_.empty() && mesh_contacts_.needs_binning(meshes_, moved + mesh_bin_moved_, time())) {
+            bin_meshes(mesh_contacts_.slot_records(store_));
+            mesh_bin_moved_ = moved;
+            timer_.mark(Phase::Walls);
+        }
     }
     compute_forces();
     if (liquid_) liquid_events();
@@ -183,6 +206,7 @@ void Simulation::compute_forces()
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Gather);
             physics::add_wall_forces<Law>(store_, walls_, wall_candidates_, model.wall, dt_, wall_batch_);
+            if (!meshes_.empty()) physics::add_mesh_wall_forces<Law>(store_, meshes_, mesh_contacts_, model.mesh, time(), dt_);
             timer_.mark(Phase::Walls);
         },
         model_);
@@ -204,7 +228,8 @@ void Simulation::rebuild(bool repartition)
     std::vector<int> dest(store_.num_owned());
     for (std::size_t i = 0; i < store_.num_owned(); ++i) dest[i] = cell_owner_[grid_.cell_of(store_.x[i])];
 
-    // 3. migrate, each particle with the histories of its engaged contacts
+    // 3. migrate, each particle with the histories of its engaged contacts, and its mesh slots
+    carried_mesh_slots_ = send_mesh_slots(dest);
     store_.clear_ghosts();
     const auto sent = static_cast<std::int64_t>(parallel::migrate_with_records<HistoryRecord>(
         store_, dest, on_migrate, comm_, [this](std::size_t i) { return contacts_.records_of(i, list_); },
@@ -238,6 +263,24 @@ void Simulation::arrange_after_migration()
         throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(lost_bridges) +
                                " liquid bridges left the neighbour list before rupturing");
     physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
+    bin_meshes(std::move(carried_mesh_slots_));
+    carried_mesh_slots_.clear();
+    mesh_bin_moved_ = 0.0;
+}
+
+std::vector<physics::MeshSlotRecord> Simulation::send_mesh_slots(const std::vector<int>& dest)
+{
+    if (meshes_.empty()) return {};  // the same on every rank: no collective
+    const int me = parallel::rank(comm_);
+    std::vector<physics::MeshSlotRecord> kept;
+    std::vector<std::vector<physics::MeshSlotRecord>> out(static_cast<std::size_t>(parallel::size(comm_)));
+    for (std::size_t i = 0; i < store_.num_owned(); ++i)
+        if (const physics::MeshSlots* slots = mesh_contacts_.slots_of(i))
+            for (std::uint32_t q = 0; q < slots->size(); ++q)
+                (dest[i] == me ? kept : out[static_cast<std::size_t>(dest[i])]).push_back({store_.gid[i], q, (*slots)[q]});
+    const std::vector<physics::MeshSlotRecord> arrived = parallel::send_to_ranks(out, comm_);
+    kept.insert(kept.end(), arrived.begin(), arrived.end());
+    return kept;
 }
 
 std::optional<std::string> Simulation::audit()

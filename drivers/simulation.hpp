@@ -2,7 +2,9 @@
 // One wetdem run on a communicator: particles, decomposition, neighbour list, contact history,
 // walls and the time step of DESIGN.md §2:
 //   kick half -> drift -> wrap -> [rebuild if a particle moved > skin/2 anywhere, else halo update]
-//   -> forces (gravity, pairs in partner-id order, walls in wall order) -> kick half
+//   -> [mesh walls binned again when they or the particles moved past the binning margin]
+//   -> forces (gravity, pairs in partner-id order, walls in wall order, then mesh walls in
+//      mesh and triangle order) -> kick half
 // The same code runs on 1 and on N ranks; the state after every step is independent of the
 // number of ranks (issue #7). The time step is in simulation.cpp, the restart from a checkpoint
 // and the checkpoint state in simulation_checkpoint.cpp; what the run measures of itself
@@ -23,6 +25,7 @@
 #include "parallel/audit.hpp"
 #include "parallel/halo.hpp"
 #include "physics/liquid_migration.hpp"
+#include "physics/mesh_wall_forces.hpp"
 #include "physics/pair_forces.hpp"
 #include "physics/wall_bridges.hpp"
 #include "physics/wall_forces.hpp"
@@ -114,6 +117,8 @@ public:
     [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
     /// The analytic walls, in case order.
     [[nodiscard]] const std::vector<physics::Wall>& walls() const noexcept { return walls_; }
+    /// The mesh walls ([[mesh]] tables), in case order; mesh_pose(m.motion, time()) places them.
+    [[nodiscard]] const std::vector<physics::MeshWall>& meshes() const noexcept { return meshes_; }
     /// Drum rotation angle since it started to turn, rad (0 for a box).
     [[nodiscard]] double wall_angle() const noexcept { return drivers::drum_angle(spec_, time()); }
     /// Angular velocity of the drum at time t (zero while settling), rad/s.
@@ -156,8 +161,15 @@ public:
 private:
     void set_up_grid(double r_max);
     void set_up_species();
+    void set_up_meshes(double r_max);
+    /// Bins the mesh walls for the store's owned particles now, with these slots.
+    void bin_meshes(std::vector<physics::MeshSlotRecord> carried);
+    /// The mesh slots of the owned particles that stay (dest[i] this rank) and of those that
+    /// arrive from other ranks (collective when there are meshes). \pre the store is as binned.
+    [[nodiscard]] std::vector<physics::MeshSlotRecord> send_mesh_slots(const std::vector<int>& dest);
     void initialise(const std::vector<io::ParticleRecord>& particles);
     void restore(const io::CheckpointState& state);
+    void restore_mesh_contacts(const io::CheckpointState& state);
     void rebuild(bool repartition);
     void arrange_after_migration();
     void compute_forces();
@@ -191,6 +203,10 @@ private:
     double liquid_initial_ = 0.0;
     std::vector<physics::Wall> walls_;
     std::vector<physics::WallCandidate> wall_candidates_;  // (particle, wall) pairs that may touch, from the last rebuild
+    std::vector<physics::MeshWall> meshes_;
+    physics::MeshContacts mesh_contacts_;
+    std::vector<physics::MeshSlotRecord> carried_mesh_slots_;  // of the owned particles, during a rebuild
+    double mesh_bin_moved_ = 0.0;  // largest displacement since the last list build at the last mesh binning, m
     parallel::ParticleCensus census_;
     PhaseTimer timer_;
     double imbalance_ = 1.0;

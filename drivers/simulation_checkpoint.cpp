@@ -10,6 +10,7 @@
 #include "parallel/partition.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -26,6 +27,9 @@ void Simulation::restore(const io::CheckpointState& state)
     if (state.walls != static_cast<int>(walls_.size()))  // the same on every rank
         throw io::CaseError("the checkpoint holds the histories of " + std::to_string(state.walls) + " walls, the case has " +
                             std::to_string(walls_.size()));
+    if (state.meshes != static_cast<int>(spec_.meshes.size()))
+        throw io::CaseError("the checkpoint holds the contacts of " + std::to_string(state.meshes) + " mesh walls, the case has " +
+                            std::to_string(spec_.meshes.size()));
 
     // The decomposition, the halo and the neighbour list are built as the uninterrupted run built
     // them at its last rebuild: from the positions of that moment (x_at_build). The list is then
@@ -35,7 +39,9 @@ void Simulation::restore(const io::CheckpointState& state)
     // 1. the run's grid (radii never change: the largest one is the run's) and a fresh cut
     double r_local = 0.0;
     for (const double r : in.radius) r_local = std::max(r_local, r);
-    set_up_grid(grid_radius(spec_, parallel::allreduce(r_local, parallel::Op::Max, comm_)));
+    const double r_max = grid_radius(spec_, parallel::allreduce(r_local, parallel::Op::Max, comm_));
+    set_up_grid(r_max);
+    set_up_meshes(r_max);
     std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
     for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
     cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
@@ -104,6 +110,7 @@ void Simulation::restore(const io::CheckpointState& state)
     halo_.update(store_);                    // ... and the ghosts' positions now
 
     step_ = state.step;
+    restore_mesh_contacts(state);
     liquid_initial_ = state.liquid_initial;
     migrations_before_ = {state.migrations, state.rebalance_migrations};
     audits_passed_ = state.audits_passed;
@@ -111,6 +118,24 @@ void Simulation::restore(const io::CheckpointState& state)
     // with those it holds)
     census_ = state.initial_particles > 0 ? parallel::ParticleCensus{state.initial_particles, state.initial_id_checksum}
                                           : parallel::take_census(store_, comm_);
+}
+
+void Simulation::restore_mesh_contacts(const io::CheckpointState& state)
+{
+    if (meshes_.empty()) return;
+    // every rank reads a slab of them: each keeps those of its own particles (a one-off exchange
+    // of every record with every rank; mesh contacts are a few per particle at a wall)
+    const std::vector<std::vector<io::MeshContactRecord>> out(static_cast<std::size_t>(parallel::size(comm_)),
+                                                              state.mesh_contacts);
+    std::vector<physics::MeshSlotRecord> mine;
+    for (const io::MeshContactRecord& r : parallel::send_to_ranks(out, comm_))
+        if (owned_index_.count(r.particle) != 0) mine.push_back({r.particle, r.index, {r.mesh, r.triangle, r.history}});
+    // binned now, from the positions now: the candidates cover what they must whenever they were binned
+    double moved2 = 0.0;
+    for (std::size_t i = 0; i < store_.num_owned(); ++i)
+        moved2 = std::max(moved2, grid_.minimum_image(store_.x[i] - store_.x_at_build[i]).squaredNorm());
+    mesh_bin_moved_ = std::sqrt(parallel::allreduce(moved2, parallel::Op::Max, comm_));
+    bin_meshes(std::move(mine));
 }
 
 io::CheckpointState Simulation::checkpoint_state() const
@@ -135,6 +160,9 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.particles = store_;
     out.particles.clear_ghosts();
     for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
+    out.meshes = static_cast<int>(meshes_.size());
+    for (const physics::MeshSlotRecord& r : mesh_contacts_.slot_records(store_))
+        out.mesh_contacts.push_back({r.particle, r.index, r.slot.mesh, r.slot.triangle, r.slot.history});
     return out;
 }
 

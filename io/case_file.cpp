@@ -3,7 +3,9 @@
 #include "core/solid_sphere.hpp"
 #include "io/case_keys.hpp"
 #include "io/case_reader.hpp"
+#include "io/mesh_tables.hpp"
 #include "io/size_distribution.hpp"
+#include "io/table_arrays.hpp"
 #include "io/species_tables.hpp"
 
 #include <toml.hpp>
@@ -298,13 +300,17 @@ void check_time_step(const SimulationSpec& s, const TomlValue& root, const CaseR
         reader.fail(at, dt + " is larger than " + fraction + " x the collision time " + format_short(t_c) +
                             " s (= " + format_short(k_max_dt_fraction * t_c) + " s) of the linear law" +
                             (one_radius ? "" : " for " + beads));
-    // particle-wall contacts: the wall has infinite mass, so m* = m
-    const double t_w = scale * (s.wall.collision_time > 0.0 ? s.wall.collision_time
-                                                            : k_pi * std::sqrt(particle_mass(reference) / s.wall.stiffness));
-    if (s.time.dt > k_max_dt_fraction * t_w)
-        reader.fail(at, dt + " is larger than " + fraction + " x the particle-wall collision time " +
-                            format_short(t_w) + " s (= " + format_short(k_max_dt_fraction * t_w) + " s) from [wall]" +
-                            (one_radius ? "" : " for " + beads));
+    // particle-wall contacts: the wall has infinite mass, so m* = m; the [wall] and each mesh's material
+    const auto check_wall = [&](const MaterialSpec& wall, const std::string& from) {
+        const double t_w = scale * (wall.collision_time > 0.0 ? wall.collision_time
+                                                              : k_pi * std::sqrt(particle_mass(reference) / wall.stiffness));
+        if (s.time.dt > k_max_dt_fraction * t_w)
+            reader.fail(at, dt + " is larger than " + fraction + " x the particle-wall collision time " +
+                                format_short(t_w) + " s (= " + format_short(k_max_dt_fraction * t_w) + " s) from " + from +
+                                (one_radius ? "" : " for " + beads));
+    };
+    check_wall(s.wall, "[wall]");
+    for (std::size_t k = 0; k < s.meshes.size(); ++k) check_wall(s.meshes[k].material, table_name("mesh", k));
 }
 
 void check_box(const SimulationSpec& s, const TomlValue& root, const CaseReader& reader)
@@ -477,6 +483,7 @@ SimulationSpec load_case(const std::string& path, const std::vector<std::string>
     for (const KeyEntry& e : key_table())
         if (e.stage == Stage::Wall)
             if (const TomlValue* v = lookup(root, e.key)) e.apply(spec, *v, reader);
+    read_mesh_tables(root, spec, reader);  // before the species: their time-step check takes the meshes' materials
     read_species_tables(root, spec, reader,
                         [&reader](const SimulationSpec& s, const TomlValue& tree) { check_species_case(s, tree, reader); });
 

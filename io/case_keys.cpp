@@ -235,6 +235,9 @@ std::vector<KeyEntry> build_key_table()
         number_key("drum.rpm", k_any, member(&S::drum, &DrumSpec::rpm), {"rev/min", "rotation speed after settling"}),
         number_key("drum.settle_time", k_non_negative, member(&S::drum, &DrumSpec::settle_time),
                    {"s", "time at rest before the drum turns"}),
+        bool_key("drum.analytic_walls", member(&S::drum, &DrumSpec::analytic_walls),
+                 {"", "the analytic shell and end plates; false: none, `[[mesh]]` tables are the drum's walls (its "
+                      "radius and width still set the domain, the insertion lattice and the observables; see \"Mesh walls\")"}),
 
         vec3_key("box.lo", member(&S::box, &BoxSpec::lo), {"m", "lower corner [x, y, z]"}),
         vec3_key("box.hi", member(&S::box, &BoxSpec::hi), {"m", "upper corner [x, y, z]; greater than `lo` in every component"}),

@@ -77,6 +77,9 @@ struct DrumSpec {             // [drum]: axis along y through the origin, end pl
     bool periodic_axis = false;
     double rpm = 25.0;        ///< rotation speed after settling, rev/min (`drum.rpm`)
     double settle_time = 0.125; ///< time at rest before the drum starts to turn, s (`drum.settle_time`)
+    /// the analytic shell and end plates; false: none, the drum's walls are [[mesh]] tables (its
+    /// geometry still sets the domain, the insertion lattice and the observables) (`drum.analytic_walls`)
+    bool analytic_walls = true;
 };
 
 struct BoxSpec {              // [box]
@@ -182,6 +185,27 @@ struct PairSpec {
     double contact_angle_deg = -1.0;        ///< theta of the pair's bridges, degrees (`pair[k].contact_angle`)
 };
 
+/// How a mesh wall moves ([[mesh]] `motion`).
+enum class MeshMotionKind { Fixed, Rotate, Translate };
+
+/// One mesh wall: a [[mesh]] table (io/mesh_tables.cpp). The surface is the STL file's
+/// triangles x scale + offset; the material keys not given take the [wall] values; a motion
+/// starts at start_time (at rest before, as the drum settles).
+struct MeshSpec {
+    std::string file;               ///< STL, ASCII or binary, relative to the case file (`mesh[k].file`)
+    double scale = 1.0;             ///< file units to m (`mesh[k].scale`)
+    Vec3 offset = Vec3::Zero();     ///< added after scaling, m (`mesh[k].offset`)
+    double weld_tolerance = 1e-9;   ///< corners closer than this are one vertex, m (`mesh[k].weld_tolerance`)
+    MaterialSpec material;          ///< as [wall] (`mesh[k].youngs_modulus`, `.friction`, ...)
+    bool bridges = false;           ///< takes wall bridges (`mesh[k].bridges`); not supported yet: refused
+    MeshMotionKind motion = MeshMotionKind::Fixed;  ///< "fixed" | "rotate" | "translate" (`mesh[k].motion`)
+    Vec3 axis = Vec3::UnitY();      ///< rotate: the axis direction, normalised (`mesh[k].axis`)
+    Vec3 centre = Vec3::Zero();     ///< rotate: a point of the axis, m (`mesh[k].centre`)
+    double rpm = 0.0;               ///< rotate: rev/min, right hand about axis (`mesh[k].rpm`)
+    Vec3 velocity = Vec3::Zero();   ///< translate: m/s (`mesh[k].velocity`)
+    double start_time = 0.0;        ///< at rest before this time, s (`mesh[k].start_time`)
+};
+
 /// Upper bound on dt / t_Rayleigh (Hertz-Mindlin) and on dt / t_c (linear law); larger is refused.
 constexpr double k_max_dt_fraction = 0.2;
 
@@ -203,6 +227,7 @@ struct SimulationSpec {
     /// [[species]] tables; empty: one species, the [particle] and [liquid] keys (as before species existed)
     std::vector<SpeciesSpec> species;
     std::vector<PairSpec> pairs;              ///< [[pair]] tables
+    std::vector<MeshSpec> meshes;             ///< [[mesh]] tables, in file order
     /// species[k].fraction by number, or by volume (number share ∝ fraction / E_k[V]) (`init.species_fraction_basis`)
     FractionBasis species_fraction_basis = FractionBasis::Number;
     std::string case_text;                    ///< the case file as read (plus --set lines), for provenance

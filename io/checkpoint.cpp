@@ -72,6 +72,11 @@ struct ContactRow {
     PlainHistory h;
 };
 
+struct MeshContactRow {
+    std::uint64_t ids[4];  // particle, slot index, mesh, triangle
+    PlainHistory h;
+};
+
 /// The history members of `n_per_row` histories per row, as the datasets store them.
 struct HistoryColumns {
     std::vector<double> tangential, rolling, share_first, share_second;
@@ -136,6 +141,28 @@ void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& s
     h5::read_rows(g, "share_first", rows, shape, c.share_first.data(), comm, status);
     h5::read_rows(g, "share_second", rows, shape, c.share_second.data(), comm, status);
     h5::read_rows(g, "flags", rows, shape, c.flags.data(), comm, status);
+}
+
+/// Group `name` of keyed histories (contacts, mesh contacts): ids (rows x width) uint64 and the
+/// history datasets, this rank's block `rows`.
+void write_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width, const std::vector<std::uint64_t>& ids,
+                           const HistoryColumns& hist, const char* id_units, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::Handle g = h5::create_group(root, name, status);
+    h5::write_rows(g.get(), "ids", rows, {width}, ids.data(), id_units, comm, status);
+    write_histories(g.get(), rows, {}, hist, comm, status);
+}
+
+HistoryColumns read_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width,
+                                    std::vector<std::uint64_t>& ids, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::Handle g = h5::open_group(root, name, status);
+    ids.assign(width * rows.count, 0);
+    h5::read_rows(g.get(), "ids", rows, {width}, ids.data(), comm, status);
+    HistoryColumns hist;
+    hist.resize(rows.count);
+    read_histories(g.get(), rows, {}, hist, comm, status);
+    return hist;
 }
 
 // ---- one particle field as datasets, by its type (core/particle_fields.hpp) ----
@@ -275,6 +302,17 @@ std::string validate(const std::string& path)
     if (*n == 0) return "holds no particles";
     const std::int64_t walls = *h5::read_int_attribute(root, "walls");
     if (walls < 0 || walls > k_max_walls) return "attribute 'walls' is out of range";
+    if (const auto meshes = h5::read_int_attribute(root, "meshes")) {
+        const auto k = h5::read_uint_attribute(root, "mesh_contacts");
+        if (*meshes < 0 || !k) return "attribute 'meshes' is out of range or 'mesh_contacts' is missing";
+        for (auto [name, tail] : {std::pair<const char*, std::vector<hsize_t>>{"ids", {4}}, {"tangential_spring", {3}},
+                                  {"rolling_spring", {3}}, {"share_first", {}}, {"share_second", {}}, {"flags", {}}}) {
+            std::vector<hsize_t> want{*k};
+            want.insert(want.end(), tail.begin(), tail.end());
+            if (h5::dataset_shape(root, std::string("mesh_contacts/") + name) != want)
+                return std::string("dataset 'mesh_contacts/") + name + "' is missing or has the wrong shape";
+        }
+    }
     for (const Expected& e : expected_datasets(static_cast<hsize_t>(walls))) {
         std::vector<hsize_t> want{e.per_contact ? *m : *n};
         want.insert(want.end(), e.tail.begin(), e.tail.end());
@@ -347,6 +385,14 @@ void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlo
             status.fail(contact + " is not in ascending order (or repeats the one before)");
         else if (const std::string bad = bad_history(c.history); !bad.empty()) status.fail(contact + " has " + bad);
     }
+    for (std::size_t k = 0; k < state.mesh_contacts.size() && status.ok(); ++k) {
+        const MeshContactRecord& c = state.mesh_contacts[k];
+        if (c.mesh >= static_cast<std::uint32_t>(state.meshes))
+            status.fail("mesh contact of particle " + std::to_string(c.particle) + " names mesh " + std::to_string(c.mesh) +
+                        " of " + std::to_string(state.meshes));
+        else if (const std::string bad = bad_history(c.history); !bad.empty())
+            status.fail("mesh contact of particle " + std::to_string(c.particle) + " has " + bad);
+    }
     // the order across the slabs: the last key of each rank's slab below the first of the next non-empty one
     const auto ranks = static_cast<std::size_t>(parallel::size(comm)), me = static_cast<std::size_t>(parallel::rank(comm));
     constexpr std::size_t k_slot = 8;  // per rank: has rows, first id, last id; has contacts, first pair, last pair
@@ -397,15 +443,24 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     for (std::size_t k = 0; k < crows.size(); ++k)
         crows[k] = {state.contacts[k].first, state.contacts[k].second, plain(state.contacts[k].history)};
 
-    RowBlock pb, cb;
+    std::vector<MeshContactRow> mrows(state.mesh_contacts.size());
+    for (std::size_t k = 0; k < mrows.size(); ++k) {
+        const MeshContactRecord& r = state.mesh_contacts[k];
+        mrows[k] = {{r.particle, r.index, r.mesh, r.triangle}, plain(r.history)};
+    }
+
+    RowBlock pb, cb, mb;
     const auto p = order_by_key(prows, [](const ParticleRow& r) { return OrderKey{r.id, 0}; }, pb, comm);
     const auto c = order_by_key(crows, [](const ContactRow& r) { return OrderKey{r.first, r.second}; }, cb, comm);
+    std::vector<MeshContactRow> mc;  // only with meshes (the same on every rank): no collective otherwise
+    if (state.meshes > 0) mc = order_by_key(mrows, [](const MeshContactRow& r) { return OrderKey{r.ids[0], r.ids[1]}; }, mb, comm);
 
     const std::string tmp = path + ".tmp";
     const std::string context = "checkpoint '" + path + "'";
     h5::H5Status status;
     const std::uint64_t size_bound =
         pb.total * (sizeof(ParticleRow) - (k_max_walls - walls) * sizeof(WallHistory)) + cb.total * sizeof(ContactRow) +
+        mb.total * sizeof(MeshContactRow) +
         (state.map_sums.size() + state.angle_series.size()) * sizeof(double) + state.case_text.size() +
         state.case_dir.size() + join_lines(state.overrides).size() + join_lines(state.run_commits).size() +
         k_hdf5_metadata_allowance;
@@ -449,7 +504,6 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         });
     }
     {
-        h5::Handle g = h5::create_group(root, "contacts", status);
         std::vector<std::uint64_t> ids(2 * c.size());
         HistoryColumns hist;
         hist.resize(c.size());
@@ -458,8 +512,19 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
             ids[2 * k + 1] = c[k].second;
             hist.set(k, c[k].h);
         }
-        h5::write_rows(g.get(), "ids", cb, {2}, ids.data(), "", comm, status);
-        write_histories(g.get(), cb, {}, hist, comm, status);
+        write_keyed_histories(root, "contacts", cb, 2, ids, hist, "", comm, status);
+    }
+    if (state.meshes > 0) {
+        h5::write_attribute(root, "meshes", static_cast<std::int64_t>(state.meshes), status);
+        h5::write_attribute(root, "mesh_contacts", static_cast<std::uint64_t>(mb.total), status);
+        std::vector<std::uint64_t> ids(4 * mc.size());
+        HistoryColumns hist;
+        hist.resize(mc.size());
+        for (std::size_t k = 0; k < mc.size(); ++k) {
+            std::copy(std::begin(mc[k].ids), std::end(mc[k].ids), &ids[4 * k]);
+            hist.set(k, mc[k].h);
+        }
+        write_keyed_histories(root, "mesh_contacts", mb, 4, ids, hist, "particle id, slot index, mesh, triangle", comm, status);
     }
     {
         h5::Handle g = h5::create_group(root, "observables", status);
@@ -543,14 +608,22 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
         });
     }
     {
-        h5::Handle g = h5::open_group(root, "contacts", status);
-        std::vector<std::uint64_t> ids(2 * m);
-        h5::read_rows(g.get(), "ids", cb, {2}, ids.data(), comm, status);
-        HistoryColumns hist;
-        hist.resize(m);
-        read_histories(g.get(), cb, {}, hist, comm, status);
+        std::vector<std::uint64_t> ids;
+        const HistoryColumns hist = read_keyed_histories(root, "contacts", cb, 2, ids, comm, status);
         state.contacts.resize(m);
         for (std::size_t k = 0; k < m; ++k) state.contacts[k] = {ids[2 * k], ids[2 * k + 1], hist.get(k)};
+    }
+    state.meshes = static_cast<int>(h5::read_int_attribute(root, "meshes").value_or(0));  // only with meshes
+    if (state.meshes > 0) {
+        state.total_mesh_contacts = h5::read_uint_attribute(root, "mesh_contacts").value_or(0);
+        const RowBlock mb = h5::even_rows(state.total_mesh_contacts, comm);
+        const auto k = static_cast<std::size_t>(mb.count);
+        std::vector<std::uint64_t> ids;
+        const HistoryColumns hist = read_keyed_histories(root, "mesh_contacts", mb, 4, ids, comm, status);
+        state.mesh_contacts.resize(k);
+        for (std::size_t j = 0; j < k; ++j)
+            state.mesh_contacts[j] = {ids[4 * j], static_cast<std::uint32_t>(ids[4 * j + 1]), static_cast<std::uint32_t>(ids[4 * j + 2]),
+                                      static_cast<std::uint32_t>(ids[4 * j + 3]), hist.get(j)};
     }
     if (h5::exists(root, "observables")) {
         h5::Handle g = h5::open_group(root, "observables", status);

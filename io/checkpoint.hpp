@@ -21,6 +21,9 @@
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
+//   With [[mesh]] walls only: attributes meshes (count) and mesh_contacts (K);
+//   /mesh_contacts/ids (K, 4) uint64 (particle id, slot index, mesh, triangle; sorted by particle,
+//      then slot), tangential_spring rolling_spring (K, 3), share_first share_second (K), flags (K)
 //   /observables/map_sums (K) int64, attribute samples: the fixed-point sums of the cross-section
 //      maps so far (drivers/observer.hpp), summed over the ranks; absent when the run has no maps.
 //   /observables/angle_of_repose (R, 2): (time s, angle deg) of every series row so far, for the
@@ -53,6 +56,14 @@ struct ContactRecord {
     ContactHistory history;
 };
 
+/// The history of one particle's contact with a mesh wall (physics/mesh_wall_forces.hpp MeshSlot):
+/// the particle, the slot's place among the particle's slots, the mesh, the triangle it was on.
+struct MeshContactRecord {
+    GlobalId particle = 0;
+    std::uint32_t index = 0, mesh = 0, triangle = 0;
+    ContactHistory history;
+};
+
 struct CheckpointState {
     std::int64_t step = 0;
     double time = 0.0;                ///< s (= step dt)
@@ -72,6 +83,11 @@ struct CheckpointState {
     bool with_species = false;
     CheckpointParticles particles;
     std::vector<ContactRecord> contacts;
+    /// Mesh walls of the case (0: none; then the file has no mesh contacts) and the mesh
+    /// contacts of this rank's particles (write), or a slab of all of them in (particle, index)
+    /// order (read).
+    int meshes = 0;
+    std::vector<MeshContactRecord> mesh_contacts;
     /// Global sums of the maps sampled so far and their sample count (empty: no maps). Written
     /// from rank 0's copy; read into rank 0 only (every other rank gets zeros of the same size),
     /// so that the sum over the ranks of a restarted run is the global sum again.
@@ -87,7 +103,7 @@ struct CheckpointState {
     std::int64_t initial_particles = 0;
     std::uint64_t initial_id_checksum = 0;
     // filled by read_checkpoint
-    std::uint64_t total_particles = 0, total_contacts = 0;
+    std::uint64_t total_particles = 0, total_contacts = 0, total_mesh_contacts = 0;
     std::int64_t written_by_ranks = 0;
 };
 

@@ -1,7 +1,9 @@
 #include "io/species_tables.hpp"
 
 #include "core/particle_fields.hpp"
+#include "io/mesh_tables.hpp"
 #include "io/species_mixture.hpp"
+#include "io/table_arrays.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,13 +47,6 @@ const std::vector<std::string> k_pair_keys = {"species",        "restitution",  
 const char* const k_radius_keys[] = {"radius_distribution", "radius_min", "radius_max", "radius_std",
                                      "radius_log_std",      "radii",      "radius_fractions", "fraction_basis"};
 
-std::string key_list(const std::vector<std::string>& keys)
-{
-    std::string out;
-    for (const std::string& k : keys) out += (out.empty() ? "" : ", ") + k;
-    return out;
-}
-
 std::vector<std::string> species_leaf_names()
 {
     std::vector<std::string> out;
@@ -66,32 +61,15 @@ const SpeciesKey* find_species_key(const std::string& leaf)
     return nullptr;
 }
 
-std::string table_name(const char* array, std::size_t k) { return std::string(array) + "[" + std::to_string(k) + "]"; }
-
 /// `message` with every flat key a species table renames ('particle.density') in its name
 /// ('species[2].density').
 std::string renamed(std::string message, std::size_t k)
 {
     for (const SpeciesKey& key : k_species_keys) {
         if (*key.flat == '\0') continue;
-        const std::string from = "'" + std::string(key.flat) + "'", to = "'" + table_name("species", k) + "." + key.leaf + "'";
-        for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size()))
-            message.replace(at, from.size(), to);
+        message = renamed_key(std::move(message), key.flat, table_name("species", k) + "." + key.leaf);
     }
     return message;
-}
-
-/// The tables of root's array `name` ([[name]]), empty when absent.
-const std::vector<TomlValue>* table_array(const TomlValue& root, const char* name, const CaseReader& reader)
-{
-    const auto it = root.as_table().find(name);
-    if (it == root.as_table().end()) return nullptr;
-    const TomlValue& v = it->second;
-    const std::string want = std::string("'") + name + "' must be an array of tables, written [[" + name + "]]";
-    if (!v.is_array()) reader.fail(located(v), want + " (got " + type_phrase(v) + ")");
-    for (const TomlValue& t : v.as_array())
-        if (!t.is_table()) reader.fail(located(v), want + " (an element is " + type_phrase(t) + ")");
-    return &v.as_array();
 }
 
 /// Sets the two-part key `flat` ("particle.density") of `tree` to v.
@@ -102,12 +80,6 @@ void put(TomlValue& tree, const std::string& flat, const TomlValue& v)
     auto it = top.find(flat.substr(0, dot));
     if (it == top.end() || !it->second.is_table()) it = top.insert_or_assign(flat.substr(0, dot), TomlValue(TomlTable{})).first;
     it->second.as_table()[flat.substr(dot + 1)] = v;
-}
-
-const TomlValue* field(const TomlValue& table, const std::string& leaf)
-{
-    const auto it = table.as_table().find(leaf);
-    return it == table.as_table().end() ? nullptr : &it->second;
 }
 
 /// Reads species table k into spec.species[k].
@@ -228,10 +200,14 @@ void read_one_pair(const TomlValue& table, std::size_t k, SimulationSpec& spec, 
 const std::vector<SpeciesKey>& species_keys() { return k_species_keys; }
 const std::vector<std::string>& pair_keys() { return k_pair_keys; }
 
-bool is_table_array_key(const std::string& first_part) { return first_part == "species" || first_part == "pair"; }
+bool is_table_array_key(const std::string& first_part)
+{
+    return first_part == "species" || first_part == "pair" || first_part == "mesh";
+}
 
 bool table_key_takes_string(const std::vector<std::string>& parts)
 {
+    if (parts.size() == 3 && parts[0] == "mesh") return mesh_key_takes_string(parts[2]);
     if (parts.size() != 3 || parts[0] != "species") return false;
     if (parts[2] == "name") return true;
     const SpeciesKey* k = find_species_key(parts[2]);
@@ -245,7 +221,7 @@ void apply_table_override(TomlValue& root, const std::vector<std::string>& parts
     const std::string& array = parts[0];
     if (parts.size() != 3)
         throw CaseError(origin + ": expected " + array + ".<" + (array == "species" ? "index or name" : "index") + ">.<key>=value, e.g. " +
-                        (array == "species" ? "species.glass.density=2600" : "pair.0.friction=0.4"));
+                        (array == "species" ? "species.glass.density=2600" : array == "mesh" ? "mesh.0.rpm=30" : "pair.0.friction=0.4"));
     auto it = root.as_table().find(array);
     if (it == root.as_table().end() || !it->second.is_array() || it->second.as_array().empty())
         throw CaseError(origin + ": the case has no [[" + array + "]] tables (a --set changes a table, it adds none)");

@@ -7,8 +7,8 @@
 // `init.radius_distribution`, `contact_angle` is `liquid.contact_angle`, ...): they are read and
 // checked by those keys' entries, on the species' own case (io/species_mixture.hpp species_view).
 //
-// --set reaches them as species.<k or name>.<key>=value and pair.<k>.<key>=value
-// (apply_table_override).
+// --set reaches them as species.<k or name>.<key>=value and pair.<k>.<key>=value, and the
+// [[mesh]] tables (io/mesh_tables.hpp) as mesh.<k>.<key>=value (apply_table_override).
 #include "io/case_keys.hpp"
 #include "io/case_reader.hpp"
 #include "io/case_spec.hpp"
@@ -30,13 +30,13 @@ struct SpeciesKey {
 /// The keys of a [[pair]] table.
 [[nodiscard]] const std::vector<std::string>& pair_keys();
 
-/// Whether a `--set` key addresses a [[species]] or [[pair]] table (its first part).
+/// Whether a `--set` key addresses a [[species]], [[pair]] or [[mesh]] table (its first part).
 [[nodiscard]] bool is_table_array_key(const std::string& first_part);
 
 /// Whether that key's value is a string (a bare word on the command line is then a string).
 [[nodiscard]] bool table_key_takes_string(const std::vector<std::string>& parts);
 
-/// Applies `--set species.<k or name>.<key>=value` or `pair.<k>.<key>=value` (parts: the three
+/// Applies `--set species.<k or name>.<key>=value`, `pair.<k>.<key>=value` or `mesh.<k>.<key>=value` (parts: the three
 /// parts of the key) to the tree: the table must exist (a --set changes a table, it adds none).
 /// `origin` names the override in messages. \throws CaseError
 void apply_table_override(TomlValue& root, const std::vector<std::string>& parts, const TomlValue& value,

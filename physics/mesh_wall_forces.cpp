@@ -15,8 +15,6 @@ bool share_a_vertex(const TriangleMesh& mesh, std::uint32_t a, std::uint32_t b) 
     return false;
 }
 
-void open_slot(MeshSlot& slot) noexcept { slot = MeshSlot{}; }
-
 }  // namespace
 
 MeshWall::MeshWall(TriangleMesh surface, const MeshMotion& how, double reach)
@@ -25,14 +23,12 @@ MeshWall::MeshWall(TriangleMesh surface, const MeshMotion& how, double reach)
     for (const Vec3& v : mesh.vertices) extent = std::max(extent, (v - motion.centre).norm());
 }
 
-void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t)
+void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t,
+                       std::vector<MeshSlotRecord> carried)
 {
-    std::unordered_map<GlobalId, MeshSlots> kept;
-    for (std::size_t n = 0; n < particle_.size(); ++n) {
-        const MeshSlots& slots = slots_[n];
-        if (std::any_of(slots.begin(), slots.end(), [](const MeshSlot& q) { return q.mesh != k_free_slot; }))
-            kept.emplace(s.gid[particle_[n]], slots);  // the free ones are dropped below
-    }
+    std::sort(carried.begin(), carried.end(), [](const MeshSlotRecord& a, const MeshSlotRecord& b) {
+        return a.particle != b.particle ? a.particle < b.particle : a.index < b.index;
+    });
     margin_ = margin;
     binned_at_.clear();
     for (const MeshWall& m : meshes) binned_at_.push_back(mesh_pose(m.motion, t));
@@ -59,14 +55,15 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
                 }
             }
         }
-        const auto found = kept.find(s.gid[i]);
-        if (cand_triangle_.size() == before && found == kept.end()) continue;
+        auto first = std::lower_bound(carried.begin(), carried.end(), s.gid[i],
+                                      [](const MeshSlotRecord& r, GlobalId id) { return r.particle < id; });
+        auto last = first;
+        while (last != carried.end() && last->particle == s.gid[i]) ++last;
+        if (cand_triangle_.size() == before && first == last) continue;
         block_of_[i] = static_cast<std::uint32_t>(particle_.size());
         particle_.push_back(static_cast<std::uint32_t>(i));
         MeshSlots& slots = slots_.emplace_back();
-        if (found != kept.end())
-            for (const MeshSlot& q : found->second)
-                if (q.mesh != k_free_slot) slots.push_back(q);
+        for (; first != last; ++first) slots.push_back(first->slot);
         offsets_.push_back(static_cast<std::uint32_t>(cand_triangle_.size()));
     }
 }
@@ -122,24 +119,33 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
                 break;
             }
     }
-    // 3. this mesh's slots no contact claimed open
-    for (std::uint32_t q = 0; q < count; ++q)
-        if (!taken_[q] && slots[q].mesh == m) open_slot(slots[q]);
-    // 4. new contacts take free slots, or new ones
+    // 3. this mesh's slots no contact claimed open: they go, the others keep their order
+    renumber_.assign(count, k_free_slot);
+    std::uint32_t kept = 0;
+    for (std::uint32_t q = 0; q < count; ++q) {
+        if (!taken_[q] && slots[q].mesh == m) continue;
+        renumber_[q] = kept;
+        slots[kept++] = slots[q];
+    }
+    slots.resize(kept);
+    for (std::size_t k = 0; k < found_.size(); ++k)
+        if (claimed_[k] != k_free_slot) claimed_[k] = renumber_[claimed_[k]];
+    // 4. new contacts take new slots, at the end
     for (std::size_t k = 0; k < found_.size(); ++k) {
         if (claimed_[k] != k_free_slot) continue;
-        std::uint32_t q = 0;
-        while (q < count && (taken_[q] || slots[q].mesh != k_free_slot)) ++q;
-        if (q == count) {
-            q = static_cast<std::uint32_t>(slots.size());
-            slots.emplace_back();
-            taken_.push_back(0);
-        }
-        claimed_[k] = q;
-        taken_[q] = 1;
-        slots[q].mesh = m;
-        slots[q].triangle = found_[k].triangle;
+        claimed_[k] = static_cast<std::uint32_t>(slots.size());
+        MeshSlot& fresh = slots.emplace_back();
+        fresh.mesh = m;
+        fresh.triangle = found_[k].triangle;
     }
+}
+
+std::vector<MeshSlotRecord> MeshContacts::slot_records(const ParticleStore& s) const
+{
+    std::vector<MeshSlotRecord> out;
+    for (std::size_t n = 0; n < particle_.size(); ++n)
+        for (std::uint32_t q = 0; q < slots_[n].size(); ++q) out.push_back({s.gid[particle_[n]], q, slots_[n][q]});
+    return out;
 }
 
 }  // namespace wetdem::physics

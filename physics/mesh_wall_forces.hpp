@@ -6,14 +6,18 @@
 //   p = the centre moved into m's body frame (physics/mesh_motion.hpp)
 //   -> one contact per touched face, edge or vertex (physics/mesh_contacts.hpp), in triangle order
 //   -> back in the lab: point q, normal n (from the surface to i), overlap delta, R* = r_i
-//   -> PairState: b_i = r_i - delta, b_j = 0, m* = m_i,
-//      v_contact = v_i + omega_i x (-b_i n) - u_m(q),  omega_rel = omega_i - Omega_m
-//   -> the law with the springs of the contact's slot; force and torque added to i in that order.
+//   -> PairState (physics/surface_contact.hpp, as the analytic walls): b_i = r_i - delta, b_j = 0,
+//      m* = m_i, v_contact = v_i + omega_i x (-b_i n) - u_m(q),  omega_rel = omega_i - Omega_m
+//   -> the law with the springs of the contact's slot and the parameters of i's species against
+//      m; force and torque added to i in that order.
 // History: each particle near a mesh has slots, each holding one contact's history (springs,
 // flags) and the triangle it was last on. A contact takes the slot on its own triangle, else an
 // unclaimed slot on a triangle sharing a vertex with it (the contact slid onto a neighbouring
-// face: its springs go on), else a free slot (a new one when none is free); slots left unclaimed
-// open (springs cleared, freed; free slots are dropped at the next binning).
+// face: its springs go on), else a new slot appended to the particle's; slots left unclaimed
+// open and are removed (the others keep their order). So a particle's slots are its touching
+// contacts in an order that depends on its own contact events only, never on when the binning
+// ran: they travel as MeshSlotRecords (keyed by global id, in slot order) when the particle
+// migrates or is checkpointed, and bin() takes them back.
 // All of it depends on the particle's own state only, so the forces are the same on any number
 // of ranks.
 // Candidates: at each binning, the triangles of m within r_i + margin of p (TriangleGrid); they
@@ -24,11 +28,12 @@
 #include "physics/contact_batch.hpp"
 #include "physics/mesh_contacts.hpp"
 #include "physics/mesh_motion.hpp"
+#include "physics/species_pairs.hpp"
+#include "physics/surface_contact.hpp"
 #include "physics/triangle_grid.hpp"
 
 #include <array>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace wetdem::physics {
@@ -54,12 +59,29 @@ struct MeshSlot {
 };
 using MeshSlots = std::vector<MeshSlot>;
 
+/// Slot `index` of particle `particle`, as it travels between ranks and into checkpoints.
+struct MeshSlotRecord {
+    GlobalId particle = 0;
+    std::uint32_t index = 0;  ///< its place among the particle's slots
+    MeshSlot slot;
+};
+
 /// The candidates and contact slots of the particles near mesh walls.
 class MeshContacts {
 public:
     /// Lists, for every owned particle, the triangles of each mesh within r_i + margin of it at
-    /// time t, keeping the slots of the particles that had some (by global id).
-    void bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t);
+    /// time t; a particle's slots are those of `carried` with its global id (in index order).
+    void bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t,
+             std::vector<MeshSlotRecord> carried);
+    /// bin() keeping the slots of the owned particles, \pre the store's owned particles are those
+    /// (in that order) of the last bin().
+    void bin(const ParticleStore& s, const std::vector<MeshWall>& meshes, double margin, double t)
+    {
+        bin(s, meshes, margin, t, slot_records(s));
+    }
+    /// Every slot of every owned particle, by particle (in the order of the last bin()), then slot.
+    /// \pre the store's owned particles are those of the last bin().
+    [[nodiscard]] std::vector<MeshSlotRecord> slot_records(const ParticleStore& s) const;
     /// Whether a particle that moved at most `displacement` (lab) since the last bin() may have
     /// come within reach of a triangle it does not list, at time t.
     [[nodiscard]] bool needs_binning(const std::vector<MeshWall>& meshes, double displacement, double t) const;
@@ -70,7 +92,7 @@ public:
 
     template <class Law>
     friend void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes, MeshContacts& c,
-                                     const std::vector<typename Law::Params>& params, double t, double dt);
+                                     const std::vector<std::vector<typename Law::Params>>& params, double t, double dt);
 
 private:
     struct Staged {
@@ -92,63 +114,55 @@ private:
     std::vector<MeshContact> found_, work_;
     std::vector<std::uint32_t> claimed_;  // per found contact: its slot
     std::vector<unsigned char> taken_;    // per slot of the particle: claimed this step
+    std::vector<std::uint32_t> renumber_; // per slot of the particle: its index once the open ones are gone
     StateBatch batch_;
+    std::vector<PairRow> rows_;           // per staged contact: its particle's species
     std::vector<Staged> staged_;
 };
 
 /// The mesh wall contacts of every particle near a mesh at time t, added to s.force and
-/// s.torque (params[m]: the law's parameters of mesh m). \pre c.bin() was called with these
-/// meshes and the store's current owned particles.
+/// s.torque. params[m]: the law's parameters of mesh m, one set (every particle the same) or one
+/// per species (drivers/contact_model.hpp, as the analytic walls take them). \pre c.bin() was
+/// called with these meshes and the store's current owned particles.
 template <class Law>
 void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes, MeshContacts& c,
-                          const std::vector<typename Law::Params>& params, double t, double dt)
+                          const std::vector<std::vector<typename Law::Params>>& params, double t, double dt)
 {
+    using Params = typename Law::Params;
     constexpr std::size_t k_block = 256;
-    std::vector<MeshPose> poses;
-    poses.reserve(meshes.size());
-    for (const MeshWall& m : meshes) poses.push_back(mesh_pose(m.motion, t));
+    c.rows_.resize(2 * k_block);  // a particle adds fewer than k_block contacts to a block
     for (std::uint32_t m = 0; m < meshes.size(); ++m) {
+        const MeshPose pose = mesh_pose(meshes[m].motion, t);
+        const bool one_species = params[m].size() == 1;
         c.batch_.clear(2 * k_block);
         c.staged_.clear();
         const auto flush = [&]() {
-            evaluate_states<Law>(c.batch_, SameParams<typename Law::Params>{params[m]}, dt);
+            if (one_species) evaluate_states<Law>(c.batch_, SameParams<Params>{params[m].front()}, dt);
+            else evaluate_states<Law>(c.batch_, TabledParams<Params>{params[m].data(), c.rows_.data()}, dt);
             for (std::size_t k = 0; k < c.batch_.size(); ++k) {
                 const auto& st = c.staged_[k];
-                const std::uint32_t i = c.particle_[st.near];
-                ContactHistory& h = c.slots_[st.near][st.slot].history;
-                h.tangential_spring = to_vec3(c.batch_.get(column::tangential_spring{}, k));
-                h.rolling_spring = to_vec3(c.batch_.get(column::rolling_spring{}, k));
-                h.touching = true;
-                s.force[i] += to_vec3(c.batch_.get(column::force_on_i{}, k));
-                s.torque[i] += to_vec3(c.batch_.get(column::torque_on_i{}, k));
+                apply_surface_contact(s, c.particle_[st.near], c.batch_, k, c.slots_[st.near][st.slot].history);
             }
             c.batch_.clear(2 * k_block);
             c.staged_.clear();
         };
         for (std::size_t n = 0; n < c.particle_.size(); ++n) {
             const std::uint32_t i = c.particle_[n];
-            c.contacts_of(n, m, meshes[m], poses[m], s.x[i], s.radius[i]);
+            c.contacts_of(n, m, meshes[m], pose, s.x[i], s.radius[i]);
             for (std::size_t k = 0; k < c.found_.size(); ++k) {
                 const MeshContact& f = c.found_[k];
-                const Vec3 normal = poses[m].direction_to_lab(f.normal);
-                const Vec3 point = poses[m].to_lab(f.point);
-                PairState state;
-                state.normal = to_lane(normal);
-                state.overlap = f.overlap;
-                state.branch_i = s.radius[i] - f.overlap;
-                state.branch_j = 0.0;
-                state.v_contact =
-                    to_lane(Vec3(s.v[i] - state.branch_i * s.omega[i].cross(normal) - poses[m].surface_velocity(point)));
-                state.omega_rel = to_lane(Vec3(s.omega[i] - poses[m].angular_velocity));
-                state.r_eff = s.radius[i];
-                state.m_eff = s.mass[i];
+                const Vec3 normal = pose.direction_to_lab(f.normal);
+                const PairState state = surface_contact_state(s, i, normal, f.overlap, s.radius[i],
+                                                              pose.surface_velocity(pose.to_lab(f.point)),
+                                                              pose.angular_velocity);
                 const std::uint32_t slot = c.claimed_[k];
                 const ContactHistory& h = c.slots_[n][slot].history;
+                c.rows_[c.batch_.size()] = s.species[i];
                 c.batch_.add(static_cast<std::uint32_t>(c.staged_.size()), state, to_lane(h.tangential_spring),
                              to_lane(h.rolling_spring));
                 c.staged_.push_back({static_cast<std::uint32_t>(n), slot});
             }
-            if (c.batch_.size() >= k_block) flush();  // a particle adds fewer than k_block contacts
+            if (c.batch_.size() >= k_block) flush();
         }
         flush();
     }

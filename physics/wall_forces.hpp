@@ -1,10 +1,9 @@
 #pragma once
 // Particle-wall contact forces for any contact law. For every owned particle i and every wall w,
 // in the walls' fixed order (so the force sum has the same order on any number of ranks):
-//   contact (physics/walls.hpp) -> PairState with j = the wall:
-//     normal from the wall to i, b_i = r_i - overlap (centre to the contact point q on the wall),
-//     b_j = 0, m* = m_i, R* from the wall geometry,
-//     v_contact = v_i + omega_i x (-b_i n) - u_wall(q),  omega_rel = omega_i - omega_wall
+//   contact (physics/walls.hpp) -> PairState with j = the wall (physics/surface_contact.hpp:
+//     b_i = r_i - overlap, b_j = 0, m* = m_i, R* from the wall geometry,
+//     v_contact = v_i + omega_i x (-b_i n) - u_wall(q),  omega_rel = omega_i - omega_wall)
 //   -> the law (physics/contact_batch.hpp) with the springs of s.wall_history[i][w] -> added to
 //      s.force[i] and s.torque[i].
 // Without contact the mechanical history of (i, w) is reset (springs zeroed, touching = false;
@@ -16,6 +15,7 @@
 #include "physics/contact_batch.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/staged_columns.hpp"
+#include "physics/surface_contact.hpp"
 #include "physics/walls.hpp"
 
 #include <algorithm>
@@ -62,14 +62,7 @@ inline void open_wall_contact(WallHistory& history) noexcept
         open_wall_contact(history);
         return false;
     }
-    state.normal = to_lane(c.normal);
-    state.overlap = c.overlap;
-    state.branch_i = s.radius[i] - c.overlap;
-    state.branch_j = 0.0;
-    state.v_contact = to_lane(Vec3(s.v[i] - state.branch_i * s.omega[i].cross(c.normal) - c.surface_velocity));
-    state.omega_rel = to_lane(Vec3(s.omega[i] - wall.omega_wall));
-    state.r_eff = c.r_eff;
-    state.m_eff = s.mass[i];
+    state = surface_contact_state(s, i, c.normal, c.overlap, c.r_eff, c.surface_velocity, wall.omega_wall);
     return true;
 }
 
@@ -104,12 +97,7 @@ void add_wall_forces(ParticleStore& s, const std::vector<Wall>& walls, const std
             evaluate_states<Law>(scratch, TabledParams<typename Law::Params>{per_species.data(), rows}, dt);
         for (std::size_t k = 0; k < scratch.size(); ++k) {
             const WallCandidate& c = candidates[scratch.tag[k]];
-            WallHistory& h = s.wall_history[c.particle][c.wall];
-            h.tangential_spring = to_vec3(scratch.get(column::tangential_spring{}, k));
-            h.rolling_spring = to_vec3(scratch.get(column::rolling_spring{}, k));
-            h.touching = true;
-            s.force[c.particle] += to_vec3(scratch.get(column::force_on_i{}, k));
-            s.torque[c.particle] += to_vec3(scratch.get(column::torque_on_i{}, k));
+            apply_surface_contact(s, c.particle, scratch, k, s.wall_history[c.particle][c.wall]);
         }
     }
 }

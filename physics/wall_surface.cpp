@@ -115,4 +115,14 @@ WallSurface triangulate_walls(const std::vector<Wall>& walls, const Vec3& lo, co
     return s;
 }
 
+void append_mesh_surface(WallSurface& surface, const TriangleMesh& mesh, const MeshPose& pose, std::uint32_t wall)
+{
+    const auto first = static_cast<std::uint32_t>(surface.vertices.size());
+    for (const Vec3& v : mesh.vertices) surface.vertices.push_back(pose.to_lab(v));
+    for (const auto& t : mesh.corners) {
+        surface.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+        surface.wall.push_back(wall);
+    }
+}
+
 }  // namespace wetdem::physics

@@ -6,6 +6,8 @@
 // hand rule, as drivers::drum_angle counts it), so the picture turns with the walls although
 // their surfaces look the same. Units: m.
 #include "core/vec3.hpp"
+#include "physics/mesh_motion.hpp"
+#include "physics/triangle_mesh.hpp"
 #include "physics/walls.hpp"
 
 #include <array>
@@ -27,5 +29,9 @@ inline constexpr int k_wall_picture_segments = 96;  ///< quads around the shell,
 /// the box in y; other planes are the rectangles the box cuts from them.
 [[nodiscard]] WallSurface triangulate_walls(const std::vector<Wall>& walls, const Vec3& lo, const Vec3& hi,
                                             double angle);
+
+/// Appends a mesh wall at `pose` (its vertices moved to the lab, its triangles as they are), each
+/// triangle drawing wall `wall`.
+void append_mesh_surface(WallSurface& surface, const TriangleMesh& mesh, const MeshPose& pose, std::uint32_t wall);
 
 }  // namespace wetdem::physics

@@ -78,9 +78,10 @@ endforeach()
 # the case's own end time (settling, bridges at every contact, rotation), on 1, 2 and 3 ranks.
 # invariance_<name>_np1 (the fixture) and _np<N> for every N of RANKS: tests/cli/<CASE>.toml
 # (default: <name>) to its own end time with the SET overrides (key=value), final.csv of N ranks
-# byte for byte that of one, liquid drift below 1e-12.
+# byte for byte that of one, liquid drift below 1e-12; with REBALANCE <step>, also
+# invariance_<name>_np3_rebalance, on 3 ranks with a forced re-balance at that step.
 function(_invariance_wet_case name)
-  cmake_parse_arguments(_arg "" "CASE" "RANKS;SET" ${ARGN})
+  cmake_parse_arguments(_arg "" "CASE;REBALANCE" "RANKS;SET" ${ARGN})
   if(NOT _arg_CASE)
     set(_arg_CASE ${name})
   endif()
@@ -102,6 +103,16 @@ function(_invariance_wet_case name)
     set_tests_properties(invariance_${name}_np${_np} PROPERTIES FIXTURES_REQUIRED invariance_${name} PROCESSORS ${_np})
     list(APPEND _added invariance_${name}_np${_np})
   endforeach()
+  if(_arg_REBALANCE)
+    if(NOT _sets)
+      set(_sets --)
+    endif()
+    add_test(NAME invariance_${name}_np3_rebalance
+             COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 ${_sets}
+                     --set parallel.force_rebalance_step=${_arg_REBALANCE})
+    set_tests_properties(invariance_${name}_np3_rebalance PROPERTIES FIXTURES_REQUIRED invariance_${name} PROCESSORS 3)
+    list(APPEND _added invariance_${name}_np3_rebalance)
+  endif()
   set(_cli_tests ${_cli_tests} ${_added} PARENT_SCOPE)
 endfunction()
 _invariance_wet_case(drum_poly_wet RANKS 2 3)
@@ -114,15 +125,19 @@ _invariance_wet_case(drum_poly_wet_viscous CASE drum_poly_wet RANKS 2 3
 # log-normal glass and dry steel beads of another size, species and radii keyed by (seed, id);
 # 10 000 steps (falling, bridges forming between glass beads, the drum starting to turn) on 1, 2,
 # 3 and 4 ranks, and on 3 with a forced re-balance half way; liquid drift below 1e-12.
-_invariance_wet_case(drum_species_wet RANKS 2 3 4)
-set(_out ${CMAKE_BINARY_DIR}/invariance/drum_species_wet)
-set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
-         --case ${_cli_dir}/drum_species_wet.toml --max-liquid-drift 1e-12)
-add_test(NAME invariance_drum_species_wet_np3_rebalance
-         COMMAND ${_run} --np 3 --out ${_out}/np3_rebalance --ref ${_out}/np1 -- --set parallel.force_rebalance_step=5000)
-set_tests_properties(invariance_drum_species_wet_np3_rebalance PROPERTIES
-                     FIXTURES_REQUIRED invariance_drum_species_wet PROCESSORS 3)
-list(APPEND _cli_tests invariance_drum_species_wet_np3_rebalance)
+_invariance_wet_case(drum_species_wet RANKS 2 3 4 REBALANCE 5000)
+# Mesh walls (issue #17, tests/cli/drum_spun_mesh_wet.toml): the wet spun-up drum inside the STL
+# drum (drivers/cases/drum.stl) instead of the analytic walls, 2000 steps turning at 25 RPM, on
+# 1, 2, 3 and 4 ranks and on 3 with a forced re-balance half way (mesh contact histories
+# migrate with their particles); final.csv the same bytes, liquid drift below 1e-12.
+_invariance_wet_case(drum_spun_mesh_wet RANKS 2 3 4 REBALANCE 1000)
+# The example of issue #17 item 5 (drivers/cases/drum_lifters.toml: the wet drum with 6 lifters,
+# one STL file) from its lattice, turning from the start: 400 steps on 1 and 4 ranks.
+_invariance_wet_case(drum_lifters CASE ../../drivers/cases/drum_lifters RANKS 4
+                     SET time.end_time=0.001 drum.settle_time=0 mesh.0.start_time=0 output.snapshot_interval=0)
+# The committed STL files are what scripts/make_drum_stl writes.
+add_test(NAME drum_stl_files_generated
+         COMMAND sh -c "${PROJECT_SOURCE_DIR}/scripts/make_drum_stl ${CMAKE_BINARY_DIR}/drum.stl && cmp ${CMAKE_BINARY_DIR}/drum.stl ${PROJECT_SOURCE_DIR}/drivers/cases/drum.stl && ${PROJECT_SOURCE_DIR}/scripts/make_drum_stl ${CMAKE_BINARY_DIR}/drum_lifters.stl --lifters 6 && cmp ${CMAKE_BINARY_DIR}/drum_lifters.stl ${PROJECT_SOURCE_DIR}/drivers/cases/drum_lifters.stl")
 # The axially periodic wet drum of MercuryDPM's RotatingDrumWet demo (issue #16 item 4,
 # drivers/cases/drum_periodic_wet.toml: 319 beads, no end plates, particles and bridges wrap
 # across y = +-width/2): 1 s (14 000 steps; settling, bridges at every contact, the first half
@@ -236,6 +251,29 @@ _cli_error_test(viscous_cut_off_type "'liquid.viscous_min_separation' must be a 
 _cli_error_test(viscous_dt_too_large "x the viscous time"
                 ${_cli_wetdem2} ${_cli_poly_case} --out ${_cli_error_out}/viscous_dt_too_large
                 --set liquid.viscosity=10 --set liquid.viscous_min_separation=1e-7)
+# Mesh walls (issue #17): bad [[mesh]] tables and files, and particles inserted into a mesh.
+set(_cli_mesh_case ${_cli_dir}/drum_spun_mesh_wet.toml)
+set(_cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+_cli_error_test(mesh_missing_file "'mesh[0].file'"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_missing_file --set mesh.0.file=no_such.stl)
+_cli_error_test(mesh_unreadable_file "'mesh[0].file': mesh file"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_unreadable_file --set mesh.0.file=${_cli_data})
+_cli_error_test(mesh_binary_size "a binary STL of 3 triangles has 234 bytes, this file 184"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_binary_size --set mesh.0.file=${_cli_data}/mesh_bad_size.stl)
+_cli_error_test(mesh_nan "mesh_nan.stl"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_nan --set mesh.0.file=${_cli_data}/mesh_nan.stl)
+_cli_error_test(mesh_degenerate "2 of 102 triangles (1.96 %) are degenerate"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_degenerate --set mesh.0.file=${_cli_data}/mesh_degenerate.stl)
+_cli_error_test(mesh_unknown_motion "'mesh[0].motion' must be one of \"fixed\", \"rotate\", \"translate\""
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_unknown_motion --set mesh.0.motion=wobble)
+_cli_error_test(mesh_unknown_key "mesh[0].frictoin"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_unknown_key --set mesh.0.frictoin=0.3)
+_cli_error_test(mesh_wrong_type "'mesh[0].rpm' must be a number"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_wrong_type --set mesh.0.rpm=fast)
+_cli_error_test(mesh_bridges "'mesh[0].bridges' = true"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_bridges --set mesh.0.bridges=true)
+_cli_error_test(mesh_overlap "starts overlapping the mesh wall mesh[0]"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_overlap "--set mesh.0.offset=[0.0, 0.0, 0.01]")
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================
@@ -291,6 +329,20 @@ add_test(NAME io4_restart_exact_species_np2_to_np3
                  --np 2 --np-restart 3 --max-liquid-drift 1e-12 --out ${_io4_out}/exact_species_2_3)
 set_tests_properties(io4_restart_exact_species_np2_to_np3 PROPERTIES PROCESSORS 3 PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
 list(APPEND _io4_tests io4_restart_exact_species_np2_to_np3)
+
+# The same with mesh walls (issue #17): the mesh contact histories travel in the checkpoint
+# (/mesh_contacts) and are compared too; 200 + 200 steps of tests/cli/drum_spun_mesh_wet.toml,
+# 2 -> 3 and 3 -> 1 ranks.
+foreach(_pair "2;3" "3;1")
+  list(GET _pair 0 _np)
+  list(GET _pair 1 _np2)
+  add_test(NAME io4_restart_exact_mesh_np${_np}_to_np${_np2}
+           COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_dir}/drum_spun_mesh_wet.toml --steps 400 --dt 2.5e-6
+                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_mesh_${_np}_${_np2})
+  set_tests_properties(io4_restart_exact_mesh_np${_np}_to_np${_np2} PROPERTIES PROCESSORS 3
+                       PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
+  list(APPEND _io4_tests io4_restart_exact_mesh_np${_np}_to_np${_np2})
+endforeach()
 
 # A signal to mpiexec mid-run leaves a checkpoint from which the run finishes.
 foreach(_sig TERM USR1)

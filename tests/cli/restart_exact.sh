@@ -52,7 +52,10 @@ echo "restart_exact.sh: $(tail -n 1 "$out/resumed.log")"
 
 # 3. identical results
 cmp "$out/straight/final.csv" "$out/resumed/final.csv" || fail "final.csv of the restart ($np -> $np2 ranks) differs"
-for group in /particles /contacts; do
+groups="/particles /contacts"
+# mesh walls (issue #17): their contact histories too
+h5ls "$out/straight/$final_checkpoint" 2>/dev/null | grep -q '^mesh_contacts ' && groups="$groups /mesh_contacts"
+for group in $groups; do
     h5diff "$out/straight/$final_checkpoint" "$out/resumed/$final_checkpoint" "$group" "$group" >"$out/h5diff.log" 2>&1 ||
         { head -n 20 "$out/h5diff.log"; fail "the final checkpoints differ in $group"; }
 done

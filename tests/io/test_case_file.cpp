@@ -445,11 +445,12 @@ TEST_CASE("Every key of the table is accepted by the loader", "[io]")
 {
     const std::vector<std::string> keys = case_keys();
     CHECK(std::set<std::string>(keys.begin(), keys.end()).size() == keys.size());
-    CHECK(keys.size() == 83);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
+    CHECK(keys.size() == 84);  // 62 + output.snapshot_interval, output.checkpoint_interval (#4) + 5 observables.* (#5)
                                // + particle.rolling_model, wall.rolling_model (#12) + 8 init radius keys (#16)
                                // + drum.periodic_axis (#16) + liquid.viscosity, liquid.viscous_min_separation (#16)
                                // + init.species_fraction_basis (#16; the keys of [[species]] and [[pair]]
-                               // tables are in io/species_tables.cpp)
+                               // tables are in io/species_tables.cpp) + drum.analytic_walls (#17; the keys of
+                               // [[mesh]] tables, 20, are in io/mesh_tables.cpp)
     for (const char* k : {"time.dt", "drum.rpm", "box.wall_velocity.zhi", "wall.collision_time", "init.csv_file", "liquid.wall_v_max",
                           "init.radius_distribution", "init.radii", "drum.periodic_axis", "liquid.viscosity",
                           "liquid.viscous_min_separation"})

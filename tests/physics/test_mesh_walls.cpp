@@ -58,7 +58,7 @@ struct MeshSim {
     {
         reset_forces_to_gravity(store, gravity);
         contacts.bin(store, meshes, k_radius, t);
-        add_mesh_wall_forces<HertzMindlin>(store, meshes, contacts, {params}, t, k_dt);
+        add_mesh_wall_forces<HertzMindlin>(store, meshes, contacts, {{params}}, t, k_dt);
     }
     void step()
     {

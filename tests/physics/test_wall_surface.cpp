@@ -91,3 +91,26 @@ TEST_CASE("A box's planes are drawn as the box's faces, facing inwards", "[physi
         CHECK((middle - triangle_centre(s, t)).dot(w.normal) > 0.0);
     }
 }
+
+TEST_CASE("A mesh wall is drawn at its pose, after the analytic walls", "[physics][mesh]")
+{
+    const TriangleMesh mesh = build_triangle_mesh({{Vec3(0.01, 0.0, 0.0), Vec3(0.02, 0.0, 0.0), Vec3(0.01, 0.0, 0.01)}}, 0.0);
+    MeshMotion turning;  // a quarter turn about +y in 1 s, from t = 0.5 s
+    turning.axis = Vec3::UnitY();
+    turning.omega = 0.5 * k_pi;
+    turning.start = 0.5;
+    WallSurface surface = triangulate_walls(make_drum_walls(0.05, 0.02, true), Vec3::Constant(-0.06), Vec3::Constant(0.06), 0.0);
+    const std::size_t before = surface.vertices.size(), drawn = surface.triangles.size();
+    append_mesh_surface(surface, mesh, mesh_pose(turning, 1.5), 3);
+    REQUIRE(surface.vertices.size() == before + 3);
+    REQUIRE(surface.triangles.size() == drawn + 1);
+    CHECK(surface.wall.back() == 3);
+    CHECK(surface.triangles.back()[0] == before);
+    // +x turns into -z about +y (right hand): (0.01, 0, 0) -> (0, 0, -0.01)
+    CHECK((surface.vertices[before] - Vec3(0.0, 0.0, -0.01)).norm() < 1e-15);
+    CHECK((surface.vertices[before + 2] - Vec3(0.01, 0.0, -0.01)).norm() < 1e-15);
+    // at rest before the start
+    WallSurface at_rest;
+    append_mesh_surface(at_rest, mesh, mesh_pose(turning, 0.25), 0);
+    CHECK(at_rest.vertices[1] == Vec3(0.02, 0.0, 0.0));
+}
