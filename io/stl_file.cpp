@@ -3,6 +3,7 @@
 #include "io/errors.hpp"
 
 #include <cctype>
+#include <filesystem>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -154,9 +155,16 @@ private:
 
 std::vector<std::array<Vec3, 3>> read_stl(const std::string& path)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) fail(path, "cannot read it: it is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) fail(path, "cannot open it (missing or unreadable)");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string bytes;
+    try {  // a read error (EIO, ...) throws from the stream buffer
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+        fail(path, "cannot read it");
+    }
     if (in.bad()) fail(path, "cannot read it");
 
     std::vector<std::array<Vec3, 3>> triangles;

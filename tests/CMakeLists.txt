@@ -256,7 +256,7 @@ set(_cli_mesh_case ${_cli_dir}/drum_spun_mesh_wet.toml)
 set(_cli_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 _cli_error_test(mesh_missing_file "'mesh[0].file'"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_missing_file --set mesh.0.file=no_such.stl)
-_cli_error_test(mesh_unreadable_file "'mesh[0].file': mesh file"
+_cli_error_test(mesh_unreadable_file "cannot read it: it is a directory"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_unreadable_file --set mesh.0.file=${_cli_data})
 _cli_error_test(mesh_binary_size "a binary STL of 3 triangles has 234 bytes, this file 184"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_binary_size --set mesh.0.file=${_cli_data}/mesh_bad_size.stl)

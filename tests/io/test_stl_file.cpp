@@ -84,6 +84,7 @@ TEST_CASE("Broken STL files are refused with one line naming the file", "[io][me
 {
     TempDir dir;
     CHECK(message_of(dir.file("missing.stl")).find("missing.stl: cannot open") != std::string::npos);
+    CHECK(message_of(dir.path()).find(": cannot read it: it is a directory") != std::string::npos);  // not a std::ios failure
 
     // binary: the size disagrees with the triangle count
     io::write_binary_stl(dir.file("ok.stl"), {{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}});
