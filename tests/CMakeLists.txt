@@ -273,7 +273,7 @@ _cli_error_test(mesh_wrong_type "'mesh[0].rpm' must be a number"
 _cli_error_test(mesh_bridges "'mesh[0].bridges' = true"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_bridges --set mesh.0.bridges=true)
 _cli_error_test(mesh_overlap "starts overlapping the mesh wall mesh[0]"
-                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_overlap "--set mesh.0.offset=[0.0, 0.0, 0.01]")
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_overlap --set mesh.0.offset=[0.0,0.0,0.01])
 # ==============================================================================================
 # END tests/cli
 # ==============================================================================================
