@@ -26,8 +26,13 @@ add_test(NAME runner_detects_failure_on_one_rank
 set_tests_properties(runner_detects_failure_on_one_rank PROPERTIES PROCESSORS 2
                      PASS_REGULAR_EXPRESSION "\\[catch-mpi\\] FAILED on 1 of 2 ranks")
 
+# OMPI_MCA_hwloc_base_binding_policy=none in every entry's environment: Open MPI binds a 1-rank
+# run to core 0, so two 1-rank entries side by side (ctest --parallel) would share that core
+# while the other idles (measured: two sanitized 1-rank sets took 145 and 168 s side by side
+# with 68 and 88 s of CPU).
 set(_mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
+             OMPI_MCA_hwloc_base_binding_policy=none)
 get_property(_all_tests DIRECTORY PROPERTY TESTS)
 # 600 s: the oversubscribed 3- and 4-rank entries took 260-280 s on a 2-core machine at load 10
 # (about a minute when idle); a deadlock still fails instead of hanging.
@@ -46,7 +51,8 @@ math(EXPR _cli_end_us "${WETDEM_INVARIANCE_STEPS} * 5 / 2")        # steps x 2.5
 math(EXPR _cli_rebalance_step "${WETDEM_INVARIANCE_STEPS} / 2")    # forced re-balance half way
 set(_cli_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(_cli_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
+             OMPI_MCA_hwloc_base_binding_policy=none)
 set(_cli_tests)
 
 foreach(_case drum_spun drum_spun_wet)
@@ -306,7 +312,8 @@ _cli_error_test(mesh_overlap "starts overlapping the mesh wall mesh[0]"
 set(_io4_dir ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(_io4_out ${CMAKE_BINARY_DIR}/io4)
 set(_io4_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1)
+             OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
+             OMPI_MCA_hwloc_base_binding_policy=none)
 set(_io4_tools --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>)
 set(_io4_wet_case ${_io4_dir}/drum_spun_wet.toml)
 set(_io4_tests)
@@ -513,7 +520,7 @@ add_test(NAME plot_small_run
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_small_run.sh --mpiexec ${MPIEXEC_EXECUTABLE}
                  --wetdem $<TARGET_FILE:wetdem> --out ${CMAKE_BINARY_DIR}/plot_small_run)
 set_tests_properties(plot_small_run PROPERTIES
-                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1"
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none"
                      TIMEOUT 600 PROCESSORS 2 PASS_REGULAR_EXPRESSION "plot_small_run.sh: OK")
 # ==============================================================================================
 # END issue #5
@@ -530,7 +537,7 @@ add_test(NAME peer_angle
                  --wetdem $<TARGET_FILE:wetdem> --angle $<TARGET_FILE:wetdem_angle>
                  --out ${CMAKE_BINARY_DIR}/peer_angle)
 set_tests_properties(peer_angle PROPERTIES
-                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1"
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none"
                      TIMEOUT 300 PROCESSORS 1 PASS_REGULAR_EXPRESSION "peer_angle.sh: OK")
 # ==============================================================================================
 # END issue #12 point 7
@@ -597,7 +604,7 @@ add_test(NAME soak_quick
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../benchmarks/soak --quick
                  --wetdem $<TARGET_FILE:wetdem> --out ${CMAKE_BINARY_DIR}/soak_quick)
 set_tests_properties(soak_quick PROPERTIES
-                     ENVIRONMENT "MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_MCA_btl_vader_single_copy_mechanism=none"
+                     ENVIRONMENT "MPIRUN=${MPIEXEC_EXECUTABLE};OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_hwloc_base_binding_policy=none"
                      TIMEOUT 600 PROCESSORS 2 PASS_REGULAR_EXPRESSION "soak: passed")
 # ==============================================================================================
 # END issue #13 point 8
