@@ -6,7 +6,6 @@ namespace {
 
 /// The doubles of a vector of Vec3 (three packed doubles each, core/contact_history.hpp checks).
 double* as_doubles(std::vector<Vec3>& v) noexcept { return reinterpret_cast<double*>(v.data()); }
-const double* as_doubles(const std::vector<Vec3>& v) noexcept { return reinterpret_cast<const double*>(v.data()); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include "io/size_distribution.hpp"
 #include "io/species_mixture.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -115,7 +116,8 @@ std::optional<physics::LiquidBridgeParams> make_liquid_model(const io::Simulatio
 std::optional<physics::WallBridgeParams> make_wall_bridge_model(const io::SimulationSpec& spec,
                                                                 const std::optional<physics::LiquidBridgeParams>& liquid)
 {
-    if (!liquid || !spec.liquid.wall_bridges) return std::nullopt;
+    const bool mesh_bridges = std::any_of(spec.meshes.begin(), spec.meshes.end(), [](const io::MeshSpec& m) { return m.bridges; });
+    if (!liquid || !(spec.liquid.wall_bridges || mesh_bridges)) return std::nullopt;
     return physics::WallBridgeParams{*liquid, spec.liquid.wall_beta, spec.liquid.wall_v_max};
 }
 

@@ -33,7 +33,8 @@ using ContactModel = std::variant<ContactModelOf<physics::HertzMindlin>, Contact
 /// The particle-particle bridge model of a wet case ([liquid] enabled), none for a dry one.
 [[nodiscard]] std::optional<physics::LiquidBridgeParams> make_liquid_model(const io::SimulationSpec& spec);
 
-/// The wall bridge model (liquid.wall_bridges of a wet case), none otherwise.
+/// The wall bridge model of a wet case whose analytic walls (liquid.wall_bridges) or meshes
+/// ([[mesh]] bridges = true) take bridges, none otherwise.
 [[nodiscard]] std::optional<physics::WallBridgeParams> make_wall_bridge_model(const io::SimulationSpec& spec,
                                                                             const std::optional<physics::LiquidBridgeParams>& liquid);
 

@@ -14,7 +14,16 @@ namespace {
 
 const std::vector<ContactHistory>& histories(const Simulation& sim) { return sim.contact_store().histories(); }
 
+/// Liquid in the mesh wall bridges of each owned particle, m^3.
+std::vector<double> mesh_bridge_liquid(const Simulation& sim)
+{
+    std::vector<double> out(sim.particles().num_owned(), 0.0);
+    physics::add_mesh_bridge_liquid(sim.mesh_contacts(), out);
+    return out;
+}
+
 }  // namespace
+
 
 double total_kinetic_energy(const Simulation& sim)
 {
@@ -30,11 +39,19 @@ std::int64_t total_contacts(const Simulation& sim)
 physics::LiquidTally total_liquid(const Simulation& sim)
 {
     physics::LiquidTally t = physics::tally_liquid(sim.particles(), sim.neighbor_list(), histories(sim));
-    std::vector<double> sums{t.film, t.bridges};
+    if (!sim.meshes().empty()) {
+        for (const double v : mesh_bridge_liquid(sim)) t.wall_bridges += v;
+        t.wall_bridge_count += physics::count_mesh_bridges(sim.mesh_contacts());
+    }
+    std::vector<double> sums{t.film, t.bridges, t.wall_bridges};
     parallel::allreduce(sums, parallel::Op::Sum, sim.comm());
     t.film = sums[0];
     t.bridges = sums[1];
-    t.bridge_count = parallel::allreduce(t.bridge_count, parallel::Op::Sum, sim.comm());
+    t.wall_bridges = sums[2];
+    std::vector<std::int64_t> counts{t.bridge_count, t.wall_bridge_count};
+    parallel::allreduce(counts, parallel::Op::Sum, sim.comm());
+    t.bridge_count = counts[0];
+    t.wall_bridge_count = counts[1];
     return t;
 }
 
@@ -91,7 +108,15 @@ double mean_bridge_force(const Simulation& sim)
 
 physics::ParticleLiquid liquid_per_particle(const Simulation& sim)
 {
-    return physics::liquid_per_particle(sim.particles(), sim.neighbor_list(), histories(sim));
+    physics::ParticleLiquid out = physics::liquid_per_particle(sim.particles(), sim.neighbor_list(), histories(sim));
+    if (!sim.meshes().empty()) {  // a mesh wall bridge is all the particle's, as an analytic wall's
+        const std::vector<double> mesh = mesh_bridge_liquid(sim);
+        for (std::size_t i = 0; i < mesh.size(); ++i) {
+            out.liquid[i] += mesh[i];
+            out.own[i] += mesh[i];
+        }
+    }
+    return out;
 }
 
 std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)

@@ -25,7 +25,7 @@ physics::MeshMotion mesh_motion(const io::MeshSpec& mesh)
     return m;
 }
 
-std::vector<physics::MeshWall> make_mesh_walls(const io::SimulationSpec& spec, double reach)
+std::vector<physics::MeshWall> make_mesh_walls(const io::SimulationSpec& spec, double reach, double bridge_reach)
 {
     std::vector<physics::MeshWall> out;
     for (std::size_t k = 0; k < spec.meshes.size(); ++k) {
@@ -54,7 +54,7 @@ std::vector<physics::MeshWall> make_mesh_walls(const io::SimulationSpec& spec, d
                 << "weld_tolerance); at most " << 100.0 * k_max_degenerate_share << " % may be";
             throw io::CaseError(msg.str());
         }
-        out.emplace_back(std::move(mesh), mesh_motion(m), reach);
+        out.emplace_back(std::move(mesh), mesh_motion(m), reach, m.bridges ? bridge_reach : 0.0);
     }
     return out;
 }

@@ -19,9 +19,11 @@ inline constexpr double k_max_degenerate_share = 0.01;
 
 [[nodiscard]] physics::MeshMotion mesh_motion(const io::MeshSpec& mesh);
 
-/// The case's meshes, in table order, gridded for `reach` (largest radius + binning margin).
+/// The case's meshes, in table order, gridded for `reach` (largest radius + binning margin); those
+/// that take bridges (mesh[k].bridges) with bridge_reach (physics/mesh_wall_bridges.hpp) beyond it.
 /// \throws io::CaseError (the same on every rank)
-[[nodiscard]] std::vector<physics::MeshWall> make_mesh_walls(const io::SimulationSpec& spec, double reach);
+[[nodiscard]] std::vector<physics::MeshWall> make_mesh_walls(const io::SimulationSpec& spec, double reach,
+                                                             double bridge_reach = 0.0);
 
 /// Whether a sphere at x of radius r (at time t) comes closer than r to a triangle of `meshes`:
 /// the mesh it first touches, or -1. \pre r <= the meshes' reach

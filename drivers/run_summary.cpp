@@ -133,6 +133,8 @@ std::vector<io::SummaryEntry> run_summary(const Simulation& sim, const Observer&
         {"bridges", liquid.bridge_count},
         {"mean_bridge_volume", liquid.bridge_count > 0 ? liquid.bridges / static_cast<double>(liquid.bridge_count) : 0.0},
         {"mean_bridge_force_N", mean_bridge_force(sim)},
+        {"wall_bridges", liquid.wall_bridge_count},
+        {"wall_bridge_volume", liquid.wall_bridges},
         // observables
         {"angle_of_repose_deg", f.angle.mean},
         {"angle_of_repose_std_deg", f.angle.std},

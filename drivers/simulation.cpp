@@ -109,8 +109,10 @@ void Simulation::set_up_grid(double r_max)
 
 void Simulation::set_up_meshes(double r_max)
 {
-    // the candidates of a binning hold while a particle moves less than the skin from it
-    meshes_ = make_mesh_walls(spec_, r_max + spec_.neighbor.skin);
+    // the candidates of a binning hold while a particle moves less than the skin from it; a mesh
+    // with bridges lists its triangles out to the largest bridge's rupture distance beyond that
+    const double bridge_reach = wall_bridges_ ? physics::mesh_bridge_reach(wall_bridges_species_, r_max) : 0.0;
+    meshes_ = make_mesh_walls(spec_, r_max + spec_.neighbor.skin, bridge_reach);
 }
 
 void Simulation::bin_meshes(std::vector<physics::MeshSlotRecord> carried)
@@ -325,7 +327,8 @@ void Simulation::liquid_events()
     physics::apply_local_liquid_events(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
     reconcile_bridges();
     physics::resolve_bridges(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
-    if (wall_bridges_) physics::apply_wall_bridges(store_, walls_, wall_bridges_species_);
+    if (wall_bridges_ && spec_.liquid.wall_bridges) physics::apply_wall_bridges(store_, walls_, wall_bridges_species_);
+    if (wall_bridges_ && !meshes_.empty()) physics::apply_mesh_wall_bridges(store_, meshes_, mesh_contacts_, wall_bridges_species_, time());
     timer_.mark(Phase::Liquid);
 }
 

@@ -27,6 +27,7 @@
 #include "physics/liquid_migration.hpp"
 #include "physics/mesh_wall_forces.hpp"
 #include "physics/pair_forces.hpp"
+#include "physics/mesh_wall_bridges.hpp"
 #include "physics/wall_bridges.hpp"
 #include "physics/wall_forces.hpp"
 #include "physics/walls.hpp"
@@ -119,6 +120,8 @@ public:
     [[nodiscard]] const std::vector<physics::Wall>& walls() const noexcept { return walls_; }
     /// The mesh walls ([[mesh]] tables), in case order; mesh_pose(m.motion, time()) places them.
     [[nodiscard]] const std::vector<physics::MeshWall>& meshes() const noexcept { return meshes_; }
+    /// The contact slots (histories, mesh wall bridges) of the owned particles near a mesh.
+    [[nodiscard]] const physics::MeshContacts& mesh_contacts() const noexcept { return mesh_contacts_; }
     /// Drum rotation angle since it started to turn, rad (0 for a box).
     [[nodiscard]] double wall_angle() const noexcept { return drivers::drum_angle(spec_, time()); }
     /// Angular velocity of the drum at time t (zero while settling), rad/s.
@@ -195,7 +198,7 @@ private:
     physics::StateBatch wall_batch_;  // scratch of add_wall_forces
     std::optional<physics::LiquidBridgeParams> liquid_;
     physics::BridgeParamsTable liquid_pairs_;  // per species pair (wet runs)
-    std::optional<physics::WallBridgeParams> wall_bridges_;
+    std::optional<physics::WallBridgeParams> wall_bridges_;  // analytic walls (liquid.wall_bridges) or meshes take bridges
     std::vector<physics::WallBridgeParams> wall_bridges_species_;  // per species (one: *wall_bridges_)
     std::vector<physics::BridgeEvent> events_;
     physics::LiquidStep liquid_step_;

@@ -261,7 +261,7 @@ std::vector<KeyEntry> build_key_table()
         number_key("liquid.initial_film_fraction", k_closed_unit, member(&S::liquid, &LiquidSpec::initial_film_fraction),
                    {"-", "initial film as a fraction of the particle volume; a CSV `liquid` or `film` column replaces it"}),
         bool_key("liquid.wall_bridges", member(&S::liquid, &LiquidSpec::wall_bridges),
-                 {"", "bridges between particles and walls (all their liquid is the particle's)"}),
+                 {"", "bridges between particles and the analytic walls (all their liquid is the particle's; a mesh: `mesh[k].bridges`)"}),
         number_key("liquid.wall_beta", k_positive, member(&S::liquid, &LiquidSpec::wall_beta),
                    {"-", "wall bridges: V_max = wall_beta r³"}),
         number_key("liquid.wall_v_max", k_non_negative, member(&S::liquid, &LiquidSpec::wall_v_max),

@@ -197,7 +197,7 @@ struct MeshSpec {
     Vec3 offset = Vec3::Zero();     ///< added after scaling, m (`mesh[k].offset`)
     double weld_tolerance = 1e-9;   ///< corners closer than this are one vertex, m (`mesh[k].weld_tolerance`)
     MaterialSpec material;          ///< as [wall] (`mesh[k].youngs_modulus`, `.friction`, ...)
-    bool bridges = false;           ///< takes wall bridges (`mesh[k].bridges`); not supported yet: refused
+    bool bridges = false;           ///< takes wall bridges (`mesh[k].bridges`, liquid.wall_beta / wall_v_max; a wet case only)
     MeshMotionKind motion = MeshMotionKind::Fixed;  ///< "fixed" | "rotate" | "translate" (`mesh[k].motion`)
     Vec3 axis = Vec3::UnitY();      ///< rotate: the axis direction, normalised (`mesh[k].axis`)
     Vec3 centre = Vec3::Zero();     ///< rotate: a point of the axis, m (`mesh[k].centre`)

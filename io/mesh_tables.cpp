@@ -87,9 +87,9 @@ void read_one_mesh(const TomlValue& table, std::size_t k, SimulationSpec& spec, 
             reader.fail(field(table, "axis"), "'" + self + ".axis' must not be the zero vector");
         out.axis.normalize();
     }
-    if (out.bridges)
-        reader.fail(field(table, "bridges"), "'" + self + ".bridges' = true: liquid bridges with mesh walls are not "
-                                                              "supported yet (liquid.wall_bridges acts on the analytic walls only)");
+    if (out.bridges && !spec.liquid.enabled)
+        reader.fail(field(table, "bridges"), "'" + self + ".bridges' = true needs liquid.enabled = true (a dry case has no "
+                                                              "liquid to bridge with)");
     if (spec.contact_model == ContactModel::LinearSpringDashpot && (view.wall.stiffness > 0.0) == (view.wall.collision_time > 0.0))
         reader.fail(at, "contact.model = \"linear\" takes one of '" + self + ".stiffness' and '" + self +
                             ".collision_time' (or the [wall] one)");

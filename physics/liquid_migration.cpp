@@ -170,7 +170,10 @@ LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const
     LiquidTally t;
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         t.film += s.film[i];
-        for (const WallHistory& w : s.wall_history[i]) t.bridges += w.share_first;  // wall bridges
+        for (const WallHistory& w : s.wall_history[i]) {
+            t.wall_bridges += w.share_first;
+            if (w.wet) ++t.wall_bridge_count;
+        }
     }
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const bool first_owned = !s.is_ghost(list.first[p]);

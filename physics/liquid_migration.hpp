@@ -112,9 +112,11 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
 /// count of particle-particle bridges whose lower-gid particle is owned (each once over all ranks).
 struct LiquidTally {
     double film = 0.0;
-    double bridges = 0.0;
-    std::int64_t bridge_count = 0;
-    [[nodiscard]] double total() const noexcept { return film + bridges; }
+    double bridges = 0.0;              ///< in particle-particle bridges
+    std::int64_t bridge_count = 0;     ///< particle-particle bridges
+    double wall_bridges = 0.0;         ///< in bridges with walls (analytic and mesh)
+    std::int64_t wall_bridge_count = 0;
+    [[nodiscard]] double total() const noexcept { return film + bridges + wall_bridges; }
 };
 [[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
                                        const std::vector<ContactHistory>& history) noexcept;

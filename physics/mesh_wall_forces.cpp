@@ -17,8 +17,8 @@ bool share_a_vertex(const TriangleMesh& mesh, std::uint32_t a, std::uint32_t b) 
 
 }  // namespace
 
-MeshWall::MeshWall(TriangleMesh surface, const MeshMotion& how, double reach)
-    : mesh(std::move(surface)), grid(mesh, reach), motion(how)
+MeshWall::MeshWall(TriangleMesh surface, const MeshMotion& how, double reach, double bridge_reach_)
+    : mesh(std::move(surface)), grid(mesh, reach + bridge_reach_), motion(how), bridge_reach(bridge_reach_)
 {
     for (const Vec3& v : mesh.vertices) extent = std::max(extent, (v - motion.centre).norm());
 }
@@ -40,8 +40,8 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
     block_of_.assign(s.num_owned(), k_free_slot);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         const std::size_t before = cand_triangle_.size();
-        const double reach = s.radius[i] + margin;
         for (std::uint32_t m = 0; m < meshes.size(); ++m) {
+            const double reach = s.radius[i] + margin + meshes[m].bridge_reach;
             const Vec3 p = binned_at_[m].to_body(s.x[i]);
             const std::uint32_t *first, *last;
             meshes[m].grid.near(p, first, last);
@@ -94,16 +94,22 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
     while (first < last && mesh_of[first] < m) ++first;
     std::uint32_t end = first;
     while (end < last && mesh_of[end] == m) ++end;
-    sphere_mesh_contacts(mesh.mesh, pose.to_body(x), r, cand_triangle_.data() + first, end - first, found_, work_);
+    sphere_mesh_contacts(mesh.mesh, pose.to_body(x), r, mesh.bridge_reach, cand_triangle_.data() + first, end - first,
+                         found_, work_);
 
     MeshSlots& slots = slots_[n];
     const auto count = static_cast<std::uint32_t>(slots.size());
     taken_.assign(count, 0);
     claimed_.assign(found_.size(), k_free_slot);
+    // a touching contact claims any slot of this mesh; a near one (apart) only a bridged slot
+    const auto may_claim = [&](std::size_t k, std::uint32_t q) {
+        return !taken_[q] && slots[q].mesh == m && slots[q].triangle != k_lost_triangle &&
+               (found_[k].overlap > 0.0 || slots[q].history.wet);
+    };
     // 1. the slot on the contact's own triangle
     for (std::size_t k = 0; k < found_.size(); ++k)
         for (std::uint32_t q = 0; q < count; ++q)
-            if (!taken_[q] && slots[q].mesh == m && slots[q].triangle == found_[k].triangle) {
+            if (may_claim(k, q) && slots[q].triangle == found_[k].triangle) {
                 claimed_[k] = q;
                 taken_[q] = 1;
                 break;
@@ -112,24 +118,35 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
     for (std::size_t k = 0; k < found_.size(); ++k) {
         if (claimed_[k] != k_free_slot) continue;
         for (std::uint32_t q = 0; q < count; ++q)
-            if (!taken_[q] && slots[q].mesh == m && share_a_vertex(mesh.mesh, slots[q].triangle, found_[k].triangle)) {
+            if (may_claim(k, q) && share_a_vertex(mesh.mesh, slots[q].triangle, found_[k].triangle)) {
                 claimed_[k] = q;
                 taken_[q] = 1;
                 slots[q].triangle = found_[k].triangle;
                 break;
             }
     }
-    // 3. this mesh's slots no contact claimed open: they go, the others keep their order
+    // 3. this mesh's slots no contact claimed open: they go, the others keep their order; a
+    //    bridged one stays, lost, for the bridge pass to rupture
     renumber_.assign(count, k_free_slot);
     std::uint32_t kept = 0;
     for (std::uint32_t q = 0; q < count; ++q) {
-        if (!taken_[q] && slots[q].mesh == m) continue;
+        if (!taken_[q] && slots[q].mesh == m) {
+            if (!slots[q].history.wet) continue;
+            slots[q].triangle = k_lost_triangle;
+        }
         renumber_[q] = kept;
         slots[kept++] = slots[q];
     }
     slots.resize(kept);
-    for (std::size_t k = 0; k < found_.size(); ++k)
-        if (claimed_[k] != k_free_slot) claimed_[k] = renumber_[claimed_[k]];
+    //    near contacts (apart) that claimed no bridged slot are nothing
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < found_.size(); ++k) {
+        if (claimed_[k] == k_free_slot && !(found_[k].overlap > 0.0)) continue;
+        found_[used] = found_[k];
+        claimed_[used++] = claimed_[k] == k_free_slot ? k_free_slot : renumber_[claimed_[k]];
+    }
+    found_.resize(used);
+    claimed_.resize(used);
     // 4. new contacts take new slots, at the end
     for (std::size_t k = 0; k < found_.size(); ++k) {
         if (claimed_[k] != k_free_slot) continue;

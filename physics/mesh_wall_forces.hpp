@@ -10,6 +10,11 @@
 //      m* = m_i, v_contact = v_i + omega_i x (-b_i n) - u_m(q),  omega_rel = omega_i - Omega_m
 //   -> the law with the springs of the contact's slot and the parameters of i's species against
 //      m; force and torque added to i in that order.
+// A mesh that takes wall bridges (bridge_reach > 0, physics/mesh_wall_bridges.hpp) also finds
+// the near contacts within r_i + bridge_reach: one claims a slot only when that slot holds a
+// bridge (it stays, with its springs cleared and touching = false, and no contact force); a
+// bridged slot no contact claims is marked lost (its triangle k_lost_triangle) for the bridge
+// pass to rupture. Without bridges every contact found touches, as before.
 // History: each particle near a mesh has slots, each holding one contact's history (springs,
 // flags) and the triangle it was last on. A contact takes the slot on its own triangle, else an
 // unclaimed slot on a triangle sharing a vertex with it (the contact slid onto a neighbouring
@@ -20,7 +25,7 @@
 // migrates or is checkpointed, and bin() takes them back.
 // All of it depends on the particle's own state only, so the forces are the same on any number
 // of ranks.
-// Candidates: at each binning, the triangles of m within r_i + margin of p (TriangleGrid); they
+// Candidates: at each binning, the triangles of m within r_i + bridge_reach + margin of p (TriangleGrid); they
 // stay valid while the particle's lab displacement plus the mesh's body-frame drift since the
 // binning stays below margin (MeshContacts::needs_binning). Units: SI.
 #include "core/contact_history.hpp"
@@ -44,12 +49,16 @@ struct MeshWall {
     TriangleGrid grid;
     MeshMotion motion;
     double extent = 0.0;  ///< largest distance of a vertex from motion.centre, m
+    /// > 0: the mesh takes wall bridges, and this is the rupture distance of the largest one, m
+    double bridge_reach = 0.0;
 
-    /// \pre reach > 0: the largest particle radius plus the binning margin
-    MeshWall(TriangleMesh surface, const MeshMotion& how, double reach);
+    /// \pre reach > 0: the largest particle radius plus the binning margin; bridge_reach >= 0
+    MeshWall(TriangleMesh surface, const MeshMotion& how, double reach, double bridge_reach = 0.0);
 };
 
 inline constexpr std::uint32_t k_free_slot = 0xffffffffu;
+/// MeshSlot::triangle of a bridged slot whose contact went out of reach this step (see the header).
+inline constexpr std::uint32_t k_lost_triangle = 0xffffffffu;
 
 /// The history of one particle-mesh contact.
 struct MeshSlot {
@@ -87,6 +96,11 @@ public:
     [[nodiscard]] bool needs_binning(const std::vector<MeshWall>& meshes, double displacement, double t) const;
 
     [[nodiscard]] std::size_t num_near() const noexcept { return particle_.size(); }
+    /// The owned index of near particle n (n < num_near(), in the order of the last bin()).
+    [[nodiscard]] std::uint32_t near_particle(std::size_t n) const noexcept { return particle_[n]; }
+    /// The slots of near particle n.
+    [[nodiscard]] MeshSlots& near_slots(std::size_t n) noexcept { return slots_[n]; }
+    [[nodiscard]] const MeshSlots& near_slots(std::size_t n) const noexcept { return slots_[n]; }
     /// The slots of particle i (owned index), or nullptr when it is near no mesh.
     [[nodiscard]] const MeshSlots* slots_of(std::size_t i) const noexcept;
 
@@ -151,11 +165,17 @@ void add_mesh_wall_forces(ParticleStore& s, const std::vector<MeshWall>& meshes,
             c.contacts_of(n, m, meshes[m], pose, s.x[i], s.radius[i]);
             for (std::size_t k = 0; k < c.found_.size(); ++k) {
                 const MeshContact& f = c.found_[k];
+                const std::uint32_t slot = c.claimed_[k];
+                if (!(f.overlap > 0.0)) {  // a bridged slot, apart: no contact force, springs cleared
+                    ContactHistory& apart = c.slots_[n][slot].history;
+                    apart.tangential_spring = apart.rolling_spring = Vec3::Zero();
+                    apart.touching = false;
+                    continue;
+                }
                 const Vec3 normal = pose.direction_to_lab(f.normal);
                 const PairState state = surface_contact_state(s, i, normal, f.overlap, s.radius[i],
                                                               pose.surface_velocity(pose.to_lab(f.point)),
                                                               pose.angular_velocity);
-                const std::uint32_t slot = c.claimed_[k];
                 const ContactHistory& h = c.slots_[n][slot].history;
                 c.rows_[c.batch_.size()] = s.species[i];
                 c.batch_.add(static_cast<std::uint32_t>(c.staged_.size()), state, to_lane(h.tangential_spring),

@@ -14,6 +14,7 @@
 #include "physics/liquid_bridge.hpp"
 #include "physics/walls.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace wetdem::physics {
@@ -23,6 +24,49 @@ struct WallBridgeParams {
     double beta = 0.0;          ///< V_max,w = beta r^3 when v_max_absolute == 0
     double v_max_absolute = 0.0;///< m^3
 };
+
+/// Largest wall bridge of a particle of radius r, V_max,w, m^3.
+[[nodiscard]] inline double wall_bridge_max_volume(const WallBridgeParams& p, double r) noexcept
+{
+    return p.v_max_absolute > 0.0 ? p.v_max_absolute : p.beta * r * r * r;
+}
+
+/// Where owned particle i is against a wall that may hold a bridge with it.
+struct WallGap {
+    double separation = 0.0;  ///< surface separation S = -overlap, m
+    Vec3 normal = Vec3::Zero();  ///< unit, from the wall to i
+    double r_eff = 0.0;       ///< the contact's effective radius R*, m
+};
+
+/// One step of the bridge between owned particle i and one wall, h its history with that wall,
+/// `touching` whether they overlap now (see the header); gap_of() gives the WallGap, called only
+/// while a bridge exists.
+template <class GapOf>
+inline void step_wall_bridge(ParticleStore& s, std::size_t i, WallHistory& h, bool touching, const WallBridgeParams& params,
+                             GapOf&& gap_of) noexcept
+{
+    if (!touching) h.formed_dry = false;
+    if (h.wet) {
+        const WallGap g = gap_of();
+        const double volume = h.share_first;
+        if (bridge_ruptures(params.bridge, volume, g.separation)) {
+            s.film[i] += volume;
+            h.share_first = 0.0;
+            h.wet = false;
+        } else {
+            s.force[i] -= capillary_force(params.bridge, 2.0 * g.r_eff, volume, g.separation) * g.normal;
+        }
+    } else if (touching && !h.formed_dry) {
+        const double film = s.film[i];
+        if (film <= params.bridge.v_min) {
+            h.formed_dry = true;
+            return;
+        }
+        h.share_first = std::min(film, wall_bridge_max_volume(params, s.radius[i]));
+        s.film[i] = film - h.share_first;
+        h.wet = true;
+    }
+}
 
 /// Adds the capillary forces of existing wall bridges, ruptures and forms wall bridges.
 /// \pre contact forces of this step already summed (WallHistory::touching is current)

@@ -89,9 +89,10 @@ endforeach()
 # invariance_<name>_np1 (the fixture) and _np<N> for every N of RANKS: tests/cli/<CASE>.toml
 # (default: <name>) to its own end time with the SET overrides (key=value), final.csv of N ranks
 # byte for byte that of one, liquid drift below 1e-12; with REBALANCE <step>, also
-# invariance_<name>_np3_rebalance, on 3 ranks with a forced re-balance at that step.
+# invariance_<name>_np3_rebalance, on 3 ranks with a forced re-balance at that step. MIN_SUMMARY
+# key=value: each run's summary.json has at least that value (compare_runs.sh --min-summary).
 function(_invariance_wet_case name)
-  cmake_parse_arguments(_arg "" "CASE;REBALANCE" "RANKS;SET" ${ARGN})
+  cmake_parse_arguments(_arg "" "CASE;REBALANCE" "RANKS;SET;MIN_SUMMARY" ${ARGN})
   if(NOT _arg_CASE)
     set(_arg_CASE ${name})
   endif()
@@ -105,6 +106,9 @@ function(_invariance_wet_case name)
   set(_out ${CMAKE_BINARY_DIR}/invariance/${name})
   set(_run ${_cli_dir}/compare_runs.sh --mpiexec ${MPIEXEC_EXECUTABLE} --wetdem $<TARGET_FILE:wetdem>
            --case ${_cli_dir}/${_arg_CASE}.toml --max-liquid-drift 1e-12)
+  foreach(_m ${_arg_MIN_SUMMARY})
+    list(APPEND _run --min-summary ${_m})
+  endforeach()
   add_test(NAME invariance_${name}_np1 COMMAND ${_run} --np 1 --out ${_out}/np1 ${_sets})
   set_tests_properties(invariance_${name}_np1 PROPERTIES FIXTURES_SETUP invariance_${name} PROCESSORS 1)
   set(_added invariance_${name}_np1)
@@ -141,6 +145,14 @@ _invariance_wet_case(drum_species_wet RANKS 2 3 4 REBALANCE 5000)
 # 1, 2, 3 and 4 ranks and on 3 with a forced re-balance half way (mesh contact histories
 # migrate with their particles); final.csv the same bytes, liquid drift below 1e-12.
 _invariance_wet_case(drum_spun_mesh_wet RANKS 2 3 4 REBALANCE 1000)
+# The same with wall bridges on the mesh (mesh[0].bridges = true, physics/mesh_wall_bridges.hpp):
+# beads touching the shell or the plates with film to spare form bridges with them, which hold
+# while they slide and part; the bridges' liquid migrates with the mesh slots. At least 20 of
+# them at the end (50 in this run: at the start most beads give all their film to the bridges
+# of their touching neighbours, so their wall contacts stay dry), the same bits on 1 and 4 ranks
+# and on 3 with a forced re-balance half way.
+_invariance_wet_case(drum_spun_mesh_bridges CASE drum_spun_mesh_wet RANKS 4 REBALANCE 1000
+                     SET mesh.0.bridges=true MIN_SUMMARY wall_bridges=20)
 # The example of issue #17 item 5 (drivers/cases/drum_lifters.toml: the wet drum with 6 lifters,
 # one STL file) from its lattice, turning from the start: 400 steps on 1 and 4 ranks.
 _invariance_wet_case(drum_lifters CASE ../../drivers/cases/drum_lifters RANKS 4
@@ -297,8 +309,9 @@ _cli_error_test(mesh_unknown_key "mesh[0].frictoin"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_unknown_key --set mesh.0.frictoin=0.3)
 _cli_error_test(mesh_wrong_type "'mesh[0].rpm' must be a number"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_wrong_type --set mesh.0.rpm=fast)
-_cli_error_test(mesh_bridges "'mesh[0].bridges' = true"
-                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_bridges --set mesh.0.bridges=true)
+_cli_error_test(mesh_bridges "'mesh[0].bridges' = true needs liquid.enabled = true"
+                ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_bridges --set mesh.0.bridges=true
+                --set liquid.enabled=false)
 _cli_error_test(mesh_overlap "starts overlapping the mesh wall mesh[0]"
                 ${_cli_wetdem2} ${_cli_mesh_case} --out ${_cli_error_out}/mesh_overlap --set mesh.0.offset=[0.0,0.0,0.01])
 # ==============================================================================================
@@ -360,13 +373,15 @@ list(APPEND _io4_tests io4_restart_exact_species_np2_to_np3)
 
 # The same with mesh walls (issue #17): the mesh contact histories travel in the checkpoint
 # (/mesh_contacts) and are compared too; 200 + 200 steps of tests/cli/drum_spun_mesh_wet.toml,
-# 2 -> 3 and 3 -> 1 ranks.
-foreach(_pair "2;3" "3;1")
+# 2 -> 3 ranks with wall bridges on the mesh (their liquid is in the slots) and 3 -> 1 without.
+foreach(_pair "2;3;true" "3;1;false")
   list(GET _pair 0 _np)
   list(GET _pair 1 _np2)
+  list(GET _pair 2 _bridges)
   add_test(NAME io4_restart_exact_mesh_np${_np}_to_np${_np2}
            COMMAND ${_io4_dir}/restart_exact.sh ${_io4_tools} --case ${_io4_dir}/drum_spun_mesh_wet.toml --steps 400 --dt 2.5e-6
-                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_mesh_${_np}_${_np2})
+                   --np ${_np} --np-restart ${_np2} --max-liquid-drift 1e-12 --out ${_io4_out}/exact_mesh_${_np}_${_np2}
+                   -- --set mesh.0.bridges=${_bridges})
   set_tests_properties(io4_restart_exact_mesh_np${_np}_to_np${_np2} PROPERTIES PROCESSORS 3
                        PASS_REGULAR_EXPRESSION "restart_exact.sh: OK")
   list(APPEND _io4_tests io4_restart_exact_mesh_np${_np}_to_np${_np2})

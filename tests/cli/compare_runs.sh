@@ -3,19 +3,22 @@
 # that final.csv is byte for byte the final.csv of a reference run (usually the 1-rank run).
 #
 #   compare_runs.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --np N --out DIR
-#                   [--ref REF_DIR] [--max-liquid-drift X] [-- extra wetdem arguments...]
+#                   [--ref REF_DIR] [--max-liquid-drift X] [--min-summary KEY=VALUE]...
+#                   [-- extra wetdem arguments...]
 #
 # Without --ref the script only runs the case (the reference run itself, a ctest fixture).
 # With --ref it compares DIR/final.csv with REF_DIR/final.csv exactly (no tolerance) and, on a
 # difference, names the first differing line, the particle id and the differing columns; it
 # also checks that the integer columns of series.csv (particles, contacts, bridges) agree row
 # by row, which tests the intermediate states as well.
-# With --max-liquid-drift X it checks |liquid_relative_drift| < X in DIR/summary.json.
+# With --max-liquid-drift X it checks |liquid_relative_drift| < X in DIR/summary.json; with
+# --min-summary KEY=VALUE that DIR/summary.json's number KEY is at least VALUE (that the run did
+# what the test is about, e.g. wall_bridges=1).
 # Values are compared as text (awk would compare numeric-looking fields as numbers).
 # Exit code: 0 on success, 1 on any difference or failed check, 2 on a usage error.
 set -u
 
-mpiexec="" wetdem="" case_file="" np="" out="" ref="" max_drift=""
+mpiexec="" wetdem="" case_file="" np="" out="" ref="" max_drift="" minima=()
 while [ $# -gt 0 ]; do
     case "$1" in
         --mpiexec) mpiexec="$2"; shift 2 ;;
@@ -25,6 +28,7 @@ while [ $# -gt 0 ]; do
         --out) out="$2"; shift 2 ;;
         --ref) ref="$2"; shift 2 ;;
         --max-liquid-drift) max_drift="$2"; shift 2 ;;
+        --min-summary) minima+=("$2"); shift 2 ;;
         --) shift; break ;;
         *) echo "compare_runs.sh: unknown argument '$1'" >&2; exit 2 ;;
     esac
@@ -57,6 +61,15 @@ if [ -n "$max_drift" ]; then
         fail "np=$np: |liquid_relative_drift| = |$drift| is not below $max_drift ($out/summary.json)"
     echo "compare_runs.sh: np=$np: liquid_relative_drift = $drift (limit $max_drift)"
 fi
+
+for pair in ${minima[@]+"${minima[@]}"}; do
+    key=${pair%%=*} least=${pair#*=}
+    value=$(sed -n 's/.*"'"$key"'"[[:space:]]*:[[:space:]]*\([^,}[:space:]]*\).*/\1/p' "$out/summary.json" | head -n 1)
+    [ -n "$value" ] || fail "no $key in $out/summary.json"
+    awk -v v="$value" -v m="$least" 'BEGIN { exit !(v + 0 >= m + 0) }' ||
+        fail "np=$np: $key = $value is below $least ($out/summary.json)"
+    echo "compare_runs.sh: np=$np: $key = $value (at least $least)"
+done
 
 [ -n "$ref" ] || exit 0
 

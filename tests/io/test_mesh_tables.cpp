@@ -85,7 +85,9 @@ TEST_CASE("Bad [[mesh]] tables are refused with one line naming the key", "[io][
     CHECK_THAT(case_error_of(one, {"mesh.0.scale=0"}), Contains("'mesh[0].scale' must be > 0"));
     CHECK_THAT(case_error_of(one, {"mesh.0.frictoin=0.3"}), Contains("unknown key 'mesh[0].frictoin'"));
     CHECK_THAT(case_error_of(one, {"mesh.0.friction=-1"}), Contains("'mesh[0].friction' must be >= 0"));
-    CHECK_THAT(case_error_of(one, {"mesh.0.bridges=true"}), Contains("'mesh[0].bridges' = true"));
+    CHECK_THAT(case_error_of(one, {"mesh.0.bridges=true"}), Contains("'mesh[0].bridges' = true needs liquid.enabled = true"));
+    const test::TempDir dir;
+    CHECK(load_case_text(dir, one, {"mesh.0.bridges=true", "liquid.enabled=true"}).meshes[0].bridges);
     CHECK_THAT(case_error_of("scenario = \"drum\"\nmesh = 3\n"), Contains("'mesh' must be an array of tables, written [[mesh]]"));
     // the time step against a mesh of the linear law
     CHECK_THAT(case_error_of(one, {"contact.model=linear", "particle.collision_time=1e-4", "mesh.0.collision_time=1e-6",

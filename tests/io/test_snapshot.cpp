@@ -94,7 +94,7 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
     for (int k = 0; k < 150; ++k) sim.advance();
 
     io::SnapshotSeries series(comm, dir.path());
-    const io::SnapshotInfo info{sim.step(), sim.time(), sim.dt(), sim.wall_angle(), "# the case\n", {}};
+    const io::SnapshotInfo info{sim.step(), sim.time(), sim.dt(), sim.wall_angle(), "# the case\n", {}, {}};
     const drivers::Observer observer(sim);
     const io::SnapshotDerived derived = drivers::Observer::snapshot_derived(observer.particle_flow(sim));
     series.write(7, sim.particles(), derived, snapshot_contacts(sim), info);

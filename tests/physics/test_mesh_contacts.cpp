@@ -37,7 +37,7 @@ std::vector<MeshContact> contacts_of(const TriangleMesh& mesh, const Vec3& x, do
     std::vector<std::uint32_t> all(mesh.size());
     for (std::uint32_t t = 0; t < all.size(); ++t) all[t] = t;
     std::vector<MeshContact> out, scratch;
-    sphere_mesh_contacts(mesh, x, r, all.data(), all.size(), out, scratch);
+    sphere_mesh_contacts(mesh, x, r, 0.0, all.data(), all.size(), out, scratch);
     return out;
 }
 
