@@ -7,9 +7,11 @@
     benchlib.py data2csv DATA CSV        -> LAMMPS/LIGGGHTS 'sphere' data file to wetdem's CSV
                                             (id,x,y,z,vx,vy,vz,wx,wy,wz,radius); prints the count
     benchlib.py summary JSON             -> "particle_steps_per_second particles" of a wetdem run
-    benchlib.py detail JSON              -> "key=value ..." of a wetdem run (contacts, imbalance,
+    benchlib.py detail JSON [--log LOG]  -> "key=value ..." of a wetdem run (contacts, imbalance,
                                             halo bytes, and for a wet run bridges and liquid drift;
-                                            audit=S%/N: the audits' share of the run at every N steps)
+                                            audit=S%/N: the audits' share of the run at every N steps;
+                                            with the run's stdout LOG of a --profile run, walls=S%
+                                            and rebuild=S%: those phases' share of the run)
     benchlib.py header                   -> the results table's header line (COLUMNS, tab-separated)
     benchlib.py rss FILE                 -> "max sum" (KiB) of the ranks' peak resident set sizes
                                             that /usr/bin/time -a -f %M wrote to FILE
@@ -45,7 +47,11 @@ COLUMNS = ["code", "ranks", "rep", "steps", "particles", "loop_s", "ps_per_s",
 HISTORY_COLUMNS = ["date_utc", "version", "dry_over_lammps_1", "dry_over_lammps_2", "wet_over_lammps_1",
                    "wet_over_lammps_2", "wet_dry_cost_1", "wet_dry_cost_2", "speedup_1_to_2", "dry_ps_1",
                    "dry_ps_2", "wet_ps_1", "wet_ps_2", "dry_rss_max_mib_1", "lammps_rss_max_mib_1"]
-CODES = ["wetdem", "wetdem before", "wetdem wet", "wetdem wet before", "LIGGGHTS", "LAMMPS"]
+CODES = ["wetdem", "wetdem before", "wetdem mesh", "wetdem mesh before", "wetdem wet", "wetdem wet before",
+         "LIGGGHTS", "LAMMPS"]
+# The phases of wetdem's --profile (core/phase_timer.hpp's names) that detail reports, as KEY=S%
+PROFILE_SHARES = {"walls": "walls", "rebuild": "rebuild (migrate, halo, neighbour list)"}
+PROFILE_LINE = re.compile(r"^  (\S.*?)\s+([0-9.]+)\s+([0-9.]+) %$")
 # benchmarks/scaling writes its section of RESULTS.md between these lines; report keeps it.
 SECTION_BEGIN = "<!-- benchmarks/scaling: begin -->"
 SECTION_END = "<!-- benchmarks/scaling: end -->"
@@ -201,7 +207,37 @@ def cmd_detail(args):
     audit, wall = s.get("audit_seconds"), s.get("wall_seconds")
     if isinstance(audit, (int, float)) and isinstance(wall, (int, float)) and wall > 0:
         out.append("audit=%.3g%%/%s" % (100.0 * audit / wall, s.get("audit_interval", "?")))
+    shares = profile_shares(args.log) if args.log else {}
+    for key, phase in PROFILE_SHARES.items():
+        if phase in shares:
+            out.append("%s=%.3g%%" % (key, shares[phase]))
     print(" ".join(out))
+
+
+def profile_shares(log):
+    """{phase name: per cent of the run} of the last "profile" block that wetdem --profile printed
+    to LOG (the maximum over ranks of each phase's wall time over the run's); {} without one."""
+    shares, inside = {}, False
+    try:
+        with open(log, errors="replace") as f:
+            for line in f:
+                if line.startswith("profile ("):
+                    shares, inside = {}, True
+                    continue
+                m = PROFILE_LINE.match(line.rstrip("\n")) if inside else None
+                if m:
+                    shares[m.group(1)] = float(m.group(3))
+                else:
+                    inside = False
+    except OSError:
+        return {}
+    return shares
+
+
+def detail_share(row, key):
+    """The KEY=S% value of a row's detail column (benchlib.py detail), or None."""
+    m = re.search(r"(?:^| )%s=([0-9.eE+-]+)%%(?: |$)" % re.escape(key), row.get("detail") or "")
+    return float(m.group(1)) if m else None
 
 
 def kept_section(path):
@@ -284,11 +320,12 @@ def summarize(rows):
     return out
 
 
-def wet_cost(stats, k):
-    """The wet/dry cost on k ranks: dry particle-steps/s over wet particle-steps/s, the ratio of
-    the medians, and in brackets min - max of the ratio of the paired windows (same window
+def cost(stats, k, other, base="wetdem"):
+    """The cost of code `other` relative to `base` on k ranks (the wet/dry cost: other = "wetdem
+    wet"; the mesh/analytic cost: "wetdem mesh"): base's particle-steps/s over other's, the ratio
+    of the medians, and in brackets min - max of the ratio of the paired windows (same window
     number: the two ran one after the other)."""
-    d, w = stats.get(("wetdem", k)), stats.get(("wetdem wet", k))
+    d, w = stats.get((base, k)), stats.get((other, k))
     if not d or not w:
         return "-"
     dry = {r["rep"]: float(r["ps_per_s"]) for r in d["rows"]}
@@ -310,7 +347,7 @@ def before_after_lines(stats, ranks):
          "over the paired windows (each window of the earlier build ran right after the same window",
          "of the current one).", "",
          "| case | ranks | after | before | after / before |", "|---|---|---|---|---|"]
-    for case in ("wetdem", "wetdem wet"):
+    for case in ("wetdem", "wetdem mesh", "wetdem wet"):
         for k in ranks:
             a, b = stats.get((case, k)), stats.get((case + " before", k))
             if not a or not b:
@@ -322,8 +359,46 @@ def before_after_lines(stats, ranks):
             if paired:
                 text += " (%.3f - %.3f)" % (min(paired), max(paired))
             print("after/before %-10s %d rank(s): %s" % (case, k, text))
-            L.append("| %s | %d | %s | %s | %s |" % ("dry" if case == "wetdem" else "wet", k,
+            L.append("| %s | %d | %s | %s | %s |" % (CASE_LABEL[case], k,
                                                     fmt(a["median"]), fmt(b["median"]), text))
+    return L + [""]
+
+
+CASE_LABEL = {"wetdem": "dry", "wetdem mesh": "dry, mesh walls", "wetdem wet": "wet"}
+
+
+def phase_shares(stats, codes, ranks):
+    """[(code, ranks, cells)]: for every code and rank count whose rows have them, the median over
+    the windows of each PROFILE_SHARES phase's share of the run, as text ("12.3 %", "-")."""
+    out = []
+    for c in codes:
+        for k in ranks:
+            s = stats.get((c, k))
+            if not s:
+                continue
+            cells = []
+            for key in PROFILE_SHARES:
+                v = [x for x in (detail_share(r, key) for r in s["rows"]) if x is not None]
+                cells.append("%.1f %%" % statistics.median(v) if v else "-")
+            if any(x != "-" for x in cells):
+                out.append((c, k, cells))
+    return out
+
+
+def wall_share_lines(stats, codes, ranks):
+    """Markdown table of phase_shares (the walls and rebuild phases' share of the run), or nothing
+    when no row has them."""
+    shares = phase_shares(stats, codes, ranks)
+    if not shares:
+        return []
+    L = ["Where wetdem's step goes at the walls (`--profile`, each phase's wall time, the maximum",
+         "over the ranks, over the run's; median over the windows). `walls` is the analytic walls'",
+         "and the meshes' contact forces and the meshes' re-binning between neighbour-list builds;",
+         "the re-binning at a build counts in `rebuild` (with migration, halo and neighbour list).",
+         "LIGGGHTS' mesh drum spends about 55-60 % of its step in the mesh wall, `move/mesh` and the",
+         "integration (`../shared/peers/RESULTS.md`).", "",
+         "| code | ranks | " + " | ".join(PROFILE_SHARES) + " |", "|---|---|" + "---|" * len(PROFILE_SHARES)]
+    L += ["| %s | %d | %s |" % (c, k, " | ".join(cells)) for c, k, cells in shares]
     return L + [""]
 
 
@@ -429,13 +504,13 @@ def cmd_report(args):
         nproc = str(os.cpu_count())
 
     # Plain-text table for the terminal.
-    print("\n%-10s %5s %4s  %-10s %-23s %s" % ("code", "ranks", "runs", "median", "(min - max)",
+    print("\n%-18s %5s %4s  %-10s %-23s %s" % ("code", "ranks", "runs", "median", "(min - max)",
                                              "particle-steps/s"))
     for c in codes:
         for k in ranks:
             s = stats.get((c, k))
             if s:
-                print("%-10s %5d %4d  %-10s (%s - %s)" % (c, k, s["n"], fmt(s["median"]),
+                print("%-18s %5d %4d  %-10s (%s - %s)" % (c, k, s["n"], fmt(s["median"]),
                                                          fmt(s["lo"]), fmt(s["hi"])))
     ratio_lines = []
     for k in ranks:
@@ -445,12 +520,16 @@ def cmd_report(args):
             for peer in ("LIGGGHTS", "LAMMPS"):
                 p = stats.get((peer, k))
                 parts.append("%.2f" % (w["median"] / p["median"]) if w and p else "-")
-        parts.append(wet_cost(stats, k))
+        parts.append(cost(stats, k, "wetdem wet"))
+        parts.append(cost(stats, k, "wetdem mesh"))
         ratio_lines.append((k,) + tuple(parts))
     print("\nratios of medians: ranks  wetdem/LIGGGHTS  wetdem/LAMMPS  wet/LIGGGHTS  wet/LAMMPS"
-          "  wet/dry cost (paired windows min - max)")
-    for k, a, b, c, d, e in ratio_lines:
-        print("                   %5d  %15s  %13s  %12s  %10s  %s" % (k, a, b, c, d, e))
+          "  wet/dry cost (paired windows min - max)  mesh/analytic cost (the same)")
+    for k, a, b, c, d, e, f in ratio_lines:
+        print("                   %5d  %15s  %13s  %12s  %10s  %-39s  %s" % (k, a, b, c, d, e, f))
+    for c, k, cells in phase_shares(stats, codes, ranks):
+        print("share of the run (median): %-18s %d rank(s)  %s" % (
+            c, k, "  ".join("%s %s" % pair for pair in zip(PROFILE_SHARES, cells))))
 
     # Markdown report.
     L = []
@@ -483,6 +562,12 @@ def cmd_report(args):
         L.append("  from the state CSV with the case's film of 5 % of its volume. By default the wet drum first")
         L.append("  turns for 0.5 s (`--wet-spinup`) and every wet window restarts from that run's checkpoint,")
         L.append("  so the bridges have built up; \"wetdem wet started from\" and the Notes say which it was.")
+    if any(k[0] == "wetdem mesh" for k in stats):
+        L.append("- wetdem mesh: the dry drum with its walls from an STL file, `drivers/cases/drum_stl.toml`")
+        L.append("  (`drivers/cases/drum.stl`, 9900 triangles, turning at 25 RPM; no analytic walls), its")
+        L.append("  windows from the same start state, each right after the same window of \"wetdem\"")
+        L.append("  (`--set mesh.0.start_time=0.0` as `drum.settle_time=0.0`: the mesh turns from the first step).")
+        L.append("  LIGGGHTS' drum is a mesh drum too (6480 triangles).")
     for c in codes:
         st = sorted({r.get("start_state") or "?" for r in rows if r["code"] == c})
         L.append("- %s started from: %s" % (c, ", ".join("`%s`" % x for x in st)))
@@ -514,6 +599,8 @@ def cmd_report(args):
     L.append(head)
     L.append("|" + "---|" * (len(ranks) + 4))
     for c in CODES:
+        if c.endswith(" before") and c not in codes:   # only a --before run has these rows
+            continue
         cells = []
         ver = "-"
         steps, parts = set(), set()
@@ -537,13 +624,16 @@ def cmd_report(args):
     L.append("is wetdem's dry over its wet throughput, i.e. the time per particle-step with the liquid")
     L.append("model over the time without it: 1.30 means the liquid costs 30 % more (goal of issues 3 and")
     L.append("6: at most 1.3); in brackets min - max of that ratio over the paired windows (window i of")
-    L.append("the wet drum ran right after window i of the dry one).")
+    L.append("the wet drum ran right after window i of the dry one). `mesh / analytic cost` is the same")
+    L.append("for the walls: the analytic drum's throughput over the STL mesh drum's (\"wetdem mesh\"),")
+    L.append("the time per particle-step with the mesh walls over that with the analytic walls.")
     L.append("")
-    L.append("| ranks | wetdem / LIGGGHTS | wetdem / LAMMPS | wetdem wet / LIGGGHTS | wetdem wet / LAMMPS | wet / dry cost |")
-    L.append("|---|---|---|---|---|---|")
+    L.append("| ranks | wetdem / LIGGGHTS | wetdem / LAMMPS | wetdem wet / LIGGGHTS | wetdem wet / LAMMPS | wet / dry cost | mesh / analytic cost |")
+    L.append("|---|---|---|---|---|---|---|")
     for line in ratio_lines:
-        L.append("| %d | %s | %s | %s | %s | %s |" % line)
+        L.append("| %d | %s | %s | %s | %s | %s | %s |" % line)
     L.append("")
+    L += wall_share_lines(stats, codes, ranks)
     ref = ", ".join("%s %d rank%s %.3g" % (c, k, "" if k == 1 else "s", v)
                     for (c, k), v in sorted(PEER_REFERENCE.items()))
     if any(k[0].endswith(" before") for k in stats):
@@ -593,7 +683,9 @@ def main():
     p = sub.add_parser("header"); p.set_defaults(f=lambda args: print("\t".join(COLUMNS)))
     p = sub.add_parser("history-add"); p.add_argument("tsv"); p.add_argument("history")
     p.set_defaults(f=cmd_history_add)
-    p = sub.add_parser("detail"); p.add_argument("json"); p.set_defaults(f=cmd_detail)
+    p = sub.add_parser("detail"); p.add_argument("json")
+    p.add_argument("--log", default="", help="the run's stdout, for the shares of --profile's phases")
+    p.set_defaults(f=cmd_detail)
     p = sub.add_parser("merge"); p.add_argument("main"); p.add_argument("new")
     p.add_argument("--drop", action="append", default=[], help="also remove this code's old rows")
     p.set_defaults(f=cmd_merge)
