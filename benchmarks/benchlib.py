@@ -358,7 +358,7 @@ def before_after_lines(stats, ranks):
             text = "%.3f" % (a["median"] / b["median"])
             if paired:
                 text += " (%.3f - %.3f)" % (min(paired), max(paired))
-            print("after/before %-10s %d rank(s): %s" % (case, k, text))
+            print("after/before %-11s %d rank(s): %s" % (case, k, text))
             L.append("| %s | %d | %s | %s | %s |" % (CASE_LABEL[case], k,
                                                     fmt(a["median"]), fmt(b["median"]), text))
     return L + [""]

@@ -625,6 +625,7 @@ set_tests_properties(docs_case_keys PROPERTIES ENVIRONMENT "${_io4_env}" TIMEOUT
 # END issue #14 item 7
 # ==============================================================================================
 
-# benchmarks/benchlib.py: peak memory per rank and the history of headline figures (issue #15 item 4)
+# benchmarks/benchlib.py: peak memory per rank and the history of headline figures (issue #15 item 4),
+# the mesh drum's row, its cost over the analytic drum and the walls' share (issue #17 item 4)
 add_test(NAME tools_benchlib COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_benchlib.py)
-set_tests_properties(tools_benchlib PROPERTIES TIMEOUT 60)
+set_tests_properties(tools_benchlib PROPERTIES TIMEOUT 120)  # 1 s of CPU; ~40 s on a loaded 2-core machine

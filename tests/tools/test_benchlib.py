@@ -44,11 +44,10 @@ with tempfile.TemporaryDirectory() as tmp:
                 "  %-42s %10.3f  %5.1f %%\n  %-42s %10.3f  %5.1f %%\n  %-42s %10.3f  %5.1f %%\n"
                 "  migrations:  0 particles changed rank in the run\n"
                 % ("pairs", 4.0, 40.0, "rebuild (migrate, halo, neighbour list)", 0.8, 8.0, "walls", 2.345, 23.45))
-    expect(run("detail", summary).split() == ["contacts=100", "imbalance=1"], "detail without the log")
-    expect(run("detail", summary, "--log", log).split()[-2:] == ["walls=23.4%", "rebuild=8%"],
+    expect(run("detail", summary, "--log", log).split() == ["contacts=100", "imbalance=1", "walls=23.4%", "rebuild=8%"],
            "detail: the walls and rebuild shares of --profile")
-    expect(run("detail", summary, "--log", os.path.join(tmp, "missing.log")).split() == ["contacts=100", "imbalance=1"],
-           "detail: no shares without a log")
+    expect(benchlib.profile_shares(os.path.join(tmp, "missing.log")) == {}, "detail: no shares without a log")
+    expect(len(benchlib.profile_shares(log)) == 3, "detail: the profile block ends at its last phase line")
 
     # a results table: the dry drum twice the LAMMPS rate on 1 rank, wet 1.25 times dearer, the mesh
     # drum 1.6 times dearer than the analytic one, its walls 30 % of the run (the analytic 5 %)
