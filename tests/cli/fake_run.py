@@ -5,7 +5,7 @@
                                            [--sigma 0.01859] [--end-time 1.0] [--no-maps] [--seed N]
     /usr/bin/python3 tests/cli/fake_run.py --paper-set DIR     # dry RPM sweep + beta x C_D + Bo sweep
     /usr/bin/python3 tests/cli/fake_run.py --validation-set DIR [--end-time 4.125]
-                                           # the same in validation/runs's layout, + rolling and peer runs
+                                           # the same in validation/runs's layout, + rolling, mesh and peer runs
 
 The numbers are made up but shaped like the paper's (angle rising with RPM and Bo, a flowing layer
 along a tilted, S-shaped surface at high RPM, bridge volumes peaked at V_max for small beta), so the
@@ -246,10 +246,12 @@ def make_peer(out, code, rpm, end_time, seed, settle=0.125):
 
 def validation_set(root, end_time=4.125):
     """validation/runs in synthetic form: dry_rpm, wet_beta_cd, wet_bond (without the Bo = 0.684 copy),
-    dry_rolling and peers (see validation/reportlib/runs.py LAYOUT)."""
+    dry_rolling, dry_mesh (the STL drum: the 25 RPM drum again, its own noise) and peers (see
+    validation/reportlib/runs.py LAYOUT)."""
     paper_set(root, end_time, VALIDATION_DIRS, [s for s in SIGMAS if s != 0.01859])
     make_run(os.path.join(root, "dry_rolling", "particle.rolling_model=constant_torque"), rpm=25,
              end_time=end_time, seed=77)
+    make_run(os.path.join(root, "dry_mesh", "drum.analytic_walls=false"), rpm=25, end_time=end_time, seed=17)
     for code, rpm in [("lammps", 5), ("lammps", 25), ("lammps", 45), ("liggghts", 25)]:
         make_peer(os.path.join(root, "peers", "%s_rpm=%d" % (code, rpm)), code, rpm, end_time,
                   seed=100 + rpm + (50 if code == "liggghts" else 0))

@@ -8,6 +8,8 @@ Verdicts (K = 2 combined standard errors, stats.K_SIGMA):
   trend     the difference between the last and the first setting (compare), and not reproduced if
             any two neighbouring settings reverse the trend beyond K se.
   all       several parts: reproduced if all are, not reproduced if any is, else inconclusive.
+  agreement a claimed equality of two runs, d +- se: reproduced if |d| <= K se (stats.agree), else not
+            reproduced (the rows of "Mesh walls (issue #17)", which are not claims of the paper).
 Runs missing from the campaign make the row "pending: needs ...".
 """
 import math
@@ -15,7 +17,7 @@ import math
 import numpy as np
 
 from . import stats
-from .runs import BOND_KEYS, BOND_NOMINAL, REFERENCE_WET, beta_cd_key, dry_key
+from .runs import BOND_KEYS, BOND_NOMINAL, MESH_DRUM, REFERENCE_WET, beta_cd_key, dry_key
 from .maps import BridgeMeasures, MapMeasures
 
 K = stats.K_SIGMA
@@ -90,6 +92,17 @@ def compare(d, se, sign, q):
     return V("inconclusive", "|difference| %s%s < 2 SE %s%s" % (q.f(abs(d)), q.unit, q.f(K * se), q.unit))
 
 
+def agreement(d, se, q):
+    """Claim: d = 0 (two runs give the same value)."""
+    if not np.isfinite(d):
+        return V("inconclusive", "not measurable")
+    if not np.isfinite(se):
+        return V("inconclusive", "difference %s%s has no uncertainty" % (q.f(d), q.unit))
+    if stats.agree(d, se):
+        return V("reproduced", "|difference| %s%s ≤ 2 SE %s%s" % (q.f(abs(d)), q.unit, q.f(K * se), q.unit))
+    return V("not reproduced", "|difference| %s%s > 2 SE %s%s" % (q.f(abs(d)), q.unit, q.f(K * se), q.unit))
+
+
 def threshold(q, limit, side, what):
     """Claim: side * (q - limit) > 0; q a Q, limit in q's printed scale."""
     v = compare(q.mean - limit, q.se, side, q)
@@ -132,8 +145,25 @@ def listing(points, q_of):
     return "; ".join("%s: %s" % (lab, q_of(m, s)) for lab, m, s in points)
 
 
+class SameAngle:
+    """A run's window angle against a reference run's: claim, run, reference, both Means (None when
+    pending), the difference run - reference as a Q (degrees) and the verdict (agreement)."""
+
+    def __init__(self, campaign, claim, key, reference):
+        self.claim, self.key, self.reference = claim, key, reference
+        self.angle = self.reference_angle = self.d = None
+        missing = campaign.missing([key, reference])
+        if missing:
+            self.verdict = V("pending", "needs " + ", ".join(missing))
+            return
+        self.angle, self.reference_angle = campaign.get(key).window.angle, campaign.get(reference).window.angle
+        d, se = stats.difference(self.angle.mean, self.angle.se, self.reference_angle.mean, self.reference_angle.se)
+        self.d = Q(d, se, nd=2, unit="°")
+        self.verdict = agreement(d, se, self.d)
+
+
 class Claims:
-    """Builds every row from a Campaign."""
+    """Builds every row from a Campaign: the paper's claims (rows) and those of issue #17 (mesh)."""
 
     def __init__(self, campaign):
         self.c = campaign
@@ -143,6 +173,8 @@ class Claims:
         self.wet_beta_cd()
         self.bond()
         self.numbers()
+        self.mesh = [SameAngle(campaign, "The paper's dry drum at 25 RPM with its walls from an STL mesh gives the "
+                                         "analytic drum's angle of repose", MESH_DRUM, dry_key(25))]
 
     # -- access ---------------------------------------------------------------------------------
     def maps(self, key):

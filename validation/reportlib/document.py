@@ -79,7 +79,7 @@ def cross_code(c):
         d, se = stats.difference(a.mean, a.se, b.mean, b.se)
         if not np.isfinite(d) or not np.isfinite(se):
             verdict = "**inconclusive**: no angle"
-        elif abs(d) <= stats.K_SIGMA * se:
+        elif stats.agree(d, se):
             verdict = "**agree**: |d| %s° ≤ 2 SE %s°" % (f(abs(d), 2), f(stats.K_SIGMA * se, 2))
         else:
             verdict = "**differ**: |d| %s° > 2 SE %s°" % (f(abs(d), 2), f(stats.K_SIGMA * se, 2))
@@ -88,6 +88,18 @@ def cross_code(c):
         if peer.peer and peer.rolling_model:
             note = " (%s rolling: %s)" % (peer.code, peer.rolling_model)
         rows.append([label + note, pm(a, 2), pm(b, 2), "%s ± %s°" % (f(d, 2), f(se, 2)), verdict])
+    return rows
+
+
+def mesh_rows(claims):
+    """The rows of "Mesh walls (issue #17)": claim, runs, both angles, d, verdict."""
+    rows = []
+    for m in claims.mesh:
+        runs = "`%s` vs `%s`" % (m.key, m.reference)
+        if m.angle is None:
+            rows.append([m.claim, runs, "", "", "", m.verdict.text()])
+        else:
+            rows.append([m.claim, runs, pm(m.angle, 2), pm(m.reference_angle, 2), str(m.d), m.verdict.text()])
     return rows
 
 
@@ -207,6 +219,15 @@ def write(campaign, claims, figures, path):
     lines += ["", "## Cross-code comparison and rolling model", "",
               "Angle of repose over each run's last %g s; d = first − second, SE = √(SE₁² + SE₂²)." % R.WINDOW, ""]
     lines += table(["comparison", "first (°)", "second (°)", "d (°)", "verdict"], cross_code(c))
+    lines += ["", "## Mesh walls (issue #17)", "",
+              "Not a claim of the paper: issue #17 (item 4) asks that the paper's drum with its walls from an STL "
+              "mesh (`drivers/cases/drum_stl.toml`: `drivers/cases/drum.stl` from `scripts/make_drum_stl`, the shell "
+              "and both end plates; the physical parameters of `drum.toml`) give the analytic drum's dry 25 RPM angle "
+              "within 2 combined standard errors over the same window. Angle of repose over each run's last %g s ± "
+              "its autocorrelation SE; d = STL − analytic, SE = √(SE₁² + SE₂²); **reproduced** when |d| ≤ 2 SE, "
+              "**not reproduced** otherwise. The runs' lengths and steady-state checks are in \"Runs\" above."
+              % R.WINDOW, ""]
+    lines += table(["claim", "runs", "STL mesh (°)", "analytic (°)", "d (°)", "verdict"], mesh_rows(claims))
     lines += ["", "## Statistics", "", STATISTICS.rstrip(), "", "## Measures", "", MEASURES.rstrip(), "",
               "## Figures", "",
               "Drawn by `scripts/plot` from the runs present (error bars: autocorrelation SE of the window "

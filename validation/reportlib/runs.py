@@ -52,10 +52,13 @@ LAYOUT = [
      ["liquid.surface_tension=%s" % s for s in ("0.0046475", "0.009295", "0.03718")]),
     ("dry_rolling", "dry drum at 25 RPM with the constant-torque rolling law",
      ["particle.rolling_model=constant_torque"]),
+    ("dry_mesh", "dry drum at 25 RPM with its walls from an STL mesh (drivers/cases/drum_stl.toml; issue #17)",
+     ["drum.analytic_walls=false"]),
     ("peers", "LAMMPS and LIGGGHTS, dry drum (wetdem's angle routine on their dumps)",
      ["lammps_rpm=5", "lammps_rpm=25", "lammps_rpm=45", "liggghts_rpm=25"]),
 ]
 REFERENCE_WET = "wet_beta_cd/liquid.beta=0.6_liquid.distribution_coefficient=0.5"   # Bo = 0.684
+MESH_DRUM = "dry_mesh/drum.analytic_walls=false"   # the STL drum, compared with dry_rpm/drum.rpm=25
 
 
 def expected():

@@ -74,6 +74,11 @@ def difference(a, se_a, b, se_b):
     return a - b, math.sqrt(se_a ** 2 + se_b ** 2)
 
 
+def agree(d, se):
+    """A difference d with combined SE se is compatible with zero: |d| <= K_SIGMA se (False if d is NaN)."""
+    return bool(np.isfinite(d) and abs(d) <= K_SIGMA * se)
+
+
 class SteadyState:
     """First half vs second half of a window: d = m2 - m1, se = combined SE, passed = |d| <= 2 se."""
 
@@ -83,4 +88,4 @@ class SteadyState:
         h = len(x) // 2
         self.first, self.second = Mean(x[:h]), Mean(x[h:])
         self.d, self.se = difference(self.second.mean, self.second.se, self.first.mean, self.first.se)
-        self.passed = bool(np.isfinite(self.d) and abs(self.d) <= K_SIGMA * self.se)
+        self.passed = agree(self.d, self.se)

@@ -9,7 +9,10 @@
 (c) the report of a synthetic campaign (tests/cli/fake_run.py --validation-set) is byte-identical
     (REPORT.md and PNGs) when generated twice; (d) it has every figure and every claim row a verdict
     (reproduced / not reproduced / inconclusive); a subset of runs makes the claims that lack runs
-    "pending", an empty runs directory makes them all pending; (e) --check passes on a fresh output,
+    "pending", an empty runs directory makes them all pending; (d') the "Mesh walls (issue #17)" row:
+    the synthetic STL drum (the 25 RPM drum with its own noise) is "reproduced", the same with its
+    angle series raised by 3 degrees "not reproduced", and it is pending without its run; its run has
+    a row with a steady-state check in the runs table; (e) --check passes on a fresh output,
     fails on a changed REPORT.md, a changed or stale PNG, and passes on the committed validation/ files.
 Prints "test_report.py: OK" at the end.
 """
@@ -88,6 +91,56 @@ def claim_verdicts(path):
     return [re.split(r"(?<!\\)\|", ln)[-2].strip() for ln in rows]
 
 
+MESH_RUN = "dry_mesh/drum.analytic_walls=false"
+
+
+def mesh_verdicts(path):
+    """The verdicts of the "Mesh walls (issue #17)" table."""
+    text = open(path, encoding="utf-8").read()
+    if "## Mesh walls (issue #17)" not in text:
+        fail("%s has no section 'Mesh walls (issue #17)'" % path)
+    part = text.split("## Mesh walls (issue #17)")[1].split("\n## ")[0]
+    rows = [ln for ln in part.splitlines() if ln.startswith("| ") and not ln.startswith("| claim |")]
+    return [re.split(r"(?<!\\)\|", ln)[-2].strip() for ln in rows]
+
+
+def shift_angle(series_csv, offset):
+    """Adds offset (degrees) to the angle_of_repose_deg column of a series.csv, in place."""
+    with open(series_csv) as f:
+        lines = f.read().splitlines()
+    col = lines[0].split(",").index("angle_of_repose_deg")
+    out = [lines[0]]
+    for ln in lines[1:]:
+        cells = ln.split(",")
+        if cells[col] != "nan":
+            cells[col] = repr(float(cells[col]) + offset)
+        out.append(",".join(cells))
+    with open(series_csv, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def check_mesh_row(runs, out):
+    """(d'): the issue #17 row on the synthetic campaign, a shifted STL drum and a missing one."""
+    report_md = os.path.join(out, "one", "REPORT.md")
+    text = open(report_md, encoding="utf-8").read()
+    vs = mesh_verdicts(report_md)
+    if len(vs) != 1 or not vs[0].startswith("**reproduced**"):
+        fail("the STL drum (same angle as the analytic one up to noise) is not reproduced: %s" % vs)
+    row = [ln for ln in text.split("## Runs")[1].split("\n## ")[0].splitlines() if ln.startswith("| %s |" % MESH_RUN)]
+    if len(row) != 1 or "| pass: " not in row[0]:
+        fail("the runs table has no row with a steady-state check for %s: %s" % (MESH_RUN, row))
+    shifted = os.path.join(out, "mesh_shifted")
+    shutil.copytree(runs, shifted)
+    shift_angle(os.path.join(shifted, MESH_RUN, "series.csv"), 3.0)
+    rc, log = report(shifted, os.path.join(out, "mesh_shifted_out"))
+    if rc:
+        fail("report with a shifted STL drum failed:\n" + log)
+    vs = mesh_verdicts(os.path.join(out, "mesh_shifted_out", "REPORT.md"))
+    if len(vs) != 1 or not vs[0].startswith("**not reproduced**"):
+        fail("an STL drum 3 degrees steeper than the analytic one is not 'not reproduced': %s" % vs)
+    print("  mesh walls (issue #17): reproduced on the synthetic set, not reproduced 3 degrees off")
+
+
 def same_files(a, b):
     for name in ["REPORT.md"] + FIGURES:
         pa, pb = os.path.join(a, name), os.path.join(b, name)
@@ -124,24 +177,29 @@ def main():
     if len(verdicts) < 25 or bad:
         fail("%d claim rows, without a verdict: %s" % (len(verdicts), bad[:3]))
     print("  %d claim rows, all with a verdict; %d figures; two generations identical" % (len(verdicts), len(FIGURES)))
+    check_mesh_row(runs, out)
 
     subset = os.path.join(out, "subset")
     shutil.copytree(runs, subset)
     shutil.rmtree(os.path.join(subset, "dry_rpm", "drum.rpm=5"))
     os.remove(os.path.join(subset, "wet_bond", "liquid.surface_tension=0.03718", "summary.json"))
+    shutil.rmtree(os.path.join(subset, MESH_RUN))
     rc, log = report(subset, os.path.join(out, "subset_out"))
     if rc:
         fail("report on a subset failed:\n" + log)
     text = open(os.path.join(out, "subset_out", "REPORT.md"), encoding="utf-8").read()
     pend = [v for v in claim_verdicts(os.path.join(out, "subset_out", "REPORT.md")) if v.startswith("pending")]
     if not pend or "`dry_rpm/drum.rpm=5`: pending" not in text or \
-            "`wet_bond/liquid.surface_tension=0.03718`: running" not in text:
+            "`wet_bond/liquid.surface_tension=0.03718`: running" not in text or "`%s`: pending" % MESH_RUN not in text:
         fail("a subset of runs does not list the missing ones as pending / running")
+    if mesh_verdicts(os.path.join(out, "subset_out", "REPORT.md")) != ["pending: needs " + MESH_RUN]:
+        fail("without its run the mesh-walls row is not pending")
     empty = os.path.join(out, "empty_runs")
     os.makedirs(empty)
     rc, log = report(empty, os.path.join(out, "empty_out"))
     vs = claim_verdicts(os.path.join(out, "empty_out", "REPORT.md")) if not rc else []
-    if rc or not vs or any(not v.startswith("pending: needs") for v in vs) or \
+    if rc or not vs or any(not v.startswith("pending: needs") for v in vs + mesh_verdicts(
+            os.path.join(out, "empty_out", "REPORT.md"))) or \
             any(os.path.exists(os.path.join(out, "empty_out", f)) for f in FIGURES):
         fail("an empty campaign: every claim must be pending and no figure drawn\n" + log)
     print("  subset: %d claims pending; empty campaign: all %d pending" % (len(pend), len(vs)))
