@@ -548,7 +548,8 @@ set_tests_properties(peer_angle PROPERTIES
 # ==============================================================================================
 # Standard errors from the autocorrelation time (AR(1), white noise), the report of a synthetic
 # campaign (tests/cli/fake_run.py --validation-set) byte-identical twice with a verdict on every
-# claim, subsets and an empty campaign pending, and --check (also on the committed validation/).
+# claim, subsets and an empty campaign pending, the "Mesh walls (issue #17)" row (reproduced,
+# not reproduced 3 degrees off, pending), and --check (also on the committed validation/).
 #   ctest --test-dir build -R validation_report --output-on-failure
 add_test(NAME validation_report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../validation/tests/test_report.py
