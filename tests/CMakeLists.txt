@@ -527,6 +527,24 @@ set_tests_properties(plot_small_run PROPERTIES
 # ==============================================================================================
 
 # ==============================================================================================
+# BEGIN issue #17 item 5: scripts/bed_picture (tests/cli/bed_picture.py, a few seconds)
+# ==============================================================================================
+# drivers/cases/drum_lifters.toml cut to 300 beads and 1000 steps on 2 ranks, then scripts/bed_picture
+# on its snapshots: the particles and wall triangles it reports drawing are the snapshot's, the
+# triangles it cuts at y = 3 mm are those across that plane, the PNG has the size asked for and the
+# same bytes twice, and bad inputs are refused in one line.
+#   ctest --test-dir build -R bed_picture --output-on-failure
+add_test(NAME bed_picture
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/bed_picture.py --mpiexec ${MPIEXEC_EXECUTABLE}
+                 --wetdem $<TARGET_FILE:wetdem> --out ${CMAKE_BINARY_DIR}/bed_picture)
+set_tests_properties(bed_picture PROPERTIES
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_hwloc_base_binding_policy=none"
+                     TIMEOUT 120 PROCESSORS 2 PASS_REGULAR_EXPRESSION "bed_picture.py: OK")
+# ==============================================================================================
+# END issue #17 item 5
+# ==============================================================================================
+
+# ==============================================================================================
 # BEGIN issue #12 point 7: the cross-code angle of repose (tools/wetdem_angle, validation/peers/)
 # ==============================================================================================
 # wetdem_angle on a snapshot of tests/cli/drum_tiny.toml, through frames.py's HDF5 and LAMMPS-dump
