@@ -5,6 +5,7 @@
 #include "io/case_file.hpp"
 #include "io/errors.hpp"
 #include "io/stl_file.hpp"
+#include "physics/segment_triangle.hpp"
 
 #include <sstream>
 #include <stdexcept>
@@ -73,6 +74,24 @@ int touched_mesh(const std::vector<physics::MeshWall>& meshes, const Vec3& x, do
         }
     }
     return -1;
+}
+
+bool hidden_by_mesh(const std::vector<physics::MeshWall>& meshes, const Vec3& a, const Vec3& b, double t)
+{
+    for (const physics::MeshWall& wall : meshes) {
+        const physics::MeshPose pose = physics::mesh_pose(wall.motion, t);
+        const Vec3 pa = pose.to_body(a), pb = pose.to_body(b);
+        const Vec3 lo = pa.cwiseMin(pb), hi = pa.cwiseMax(pb);
+        for (std::uint32_t tri = 0; tri < wall.mesh.size(); ++tri) {
+            const Vec3 &p0 = wall.mesh.corner(tri, 0), &p1 = wall.mesh.corner(tri, 1), &p2 = wall.mesh.corner(tri, 2);
+            // the segment's box and the triangle's box must meet
+            if ((p0.cwiseMax(p1).cwiseMax(p2).array() < lo.array()).any() ||
+                (p0.cwiseMin(p1).cwiseMin(p2).array() > hi.array()).any())
+                continue;
+            if (physics::segment_crosses_triangle(pa, pb, p0, p1, p2)) return true;
+        }
+    }
+    return false;
 }
 
 void check_mesh_overlaps(const io::SimulationSpec& spec, const std::vector<physics::MeshWall>& meshes,

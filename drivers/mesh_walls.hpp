@@ -29,6 +29,10 @@ inline constexpr double k_max_degenerate_share = 0.01;
 /// the mesh it first touches, or -1. \pre r <= the meshes' reach
 [[nodiscard]] int touched_mesh(const std::vector<physics::MeshWall>& meshes, const Vec3& x, double r, double t);
 
+/// Whether a triangle of `meshes` (at time t) crosses the segment from a to b: the mesh hides b
+/// from a (physics/segment_triangle.hpp; every triangle tested, for the one-off lattice insertion).
+[[nodiscard]] bool hidden_by_mesh(const std::vector<physics::MeshWall>& meshes, const Vec3& a, const Vec3& b, double t);
+
 /// Refuses a particle that starts inside a mesh wall by more than k_max_initial_wall_overlap of
 /// its radius (drivers/scenario.hpp), naming the lowest such id (every rank checks the whole list).
 void check_mesh_overlaps(const io::SimulationSpec& spec, const std::vector<physics::MeshWall>& meshes,

@@ -236,11 +236,18 @@ std::vector<io::ParticleRecord> make_initial_particles(const io::SimulationSpec&
         const io::MixtureSizes sizes = io::mixture_sizes(spec);
         const std::int64_t n = particle_count(spec, sizes.mean_volume);
         std::vector<Vec3> sites = lattice_sites(spec, sizes.max_radius);
-        if (!spec.meshes.empty()) {  // the sites whose bead could touch a mesh wall are left out
+        if (!spec.meshes.empty()) {
+            // the sites whose bead could touch a mesh wall are left out, and in a drum those a mesh
+            // hides from the drum's axis (the point of the axis at the site's y): the inside of a
+            // closed lifter or baffle, which no bead could reach
             const double clearance = sizes.max_radius + spec.init.lattice_gap + spec.init.jitter;
             const std::vector<physics::MeshWall> meshes = make_mesh_walls(spec, clearance);
+            const bool drum = spec.scenario == io::Scenario::Drum;
             sites.erase(std::remove_if(sites.begin(), sites.end(),
-                                       [&](const Vec3& x) { return touched_mesh(meshes, x, clearance, 0.0) >= 0; }),
+                                       [&](const Vec3& x) {
+                                           return touched_mesh(meshes, x, clearance, 0.0) >= 0 ||
+                                                  (drum && hidden_by_mesh(meshes, Vec3(0.0, x.y(), 0.0), x, 0.0));
+                                       }),
                         sites.end());
         }
         if (n > static_cast<std::int64_t>(sites.size())) {
