@@ -3,10 +3,8 @@
 // volumes, the same forces, the same rupture step), it stays one bridge while the sphere hangs
 // apart and drifts across the mesh's edges, and a sphere in a concave crease holds two bridges,
 // one per face, as between two analytic walls. Liquid is conserved throughout.
-#include "physics/hertz_mindlin.hpp"
-#include "physics/mesh_wall_bridges.hpp"
+#include "mesh_fixtures.hpp"
 #include "physics/wall_bridges.hpp"
-#include "physics_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -20,20 +18,6 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-/// The plane z = 0 over [-L, L]^2 as an n x n grid of squares, each cut in two triangles.
-TriangleSoup flat_grid(double half_width, int n)
-{
-    TriangleSoup soup;
-    const double h = 2.0 * half_width / n;
-    const auto node = [&](int i, int j) { return Vec3(-half_width + i * h, -half_width + j * h, 0.0); };
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            soup.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1)});
-            soup.push_back({node(i, j), node(i + 1, j + 1), node(i, j + 1)});
-        }
-    return soup;
-}
-
 /// The paper's wall bridges: theta = 20 deg, sigma = 0.01859 N/m, V_max,w = 0.1 r^3.
 WallBridgeParams wall_bridge_params()
 {
@@ -43,36 +27,17 @@ WallBridgeParams wall_bridge_params()
 const double k_film = 0.05 * 4.0 / 3.0 * k_pi * k_radius * k_radius * k_radius;  // > V_max,w
 const double k_v_max_w = 0.1 * k_radius * k_radius * k_radius;
 
-/// One wet sphere on mesh walls that take bridges: velocity Verlet, the mesh binned at every
-/// step with a margin of one radius, the bridges applied after the contact forces.
-struct WetMeshSim {
-    ParticleStore store;
-    std::vector<MeshWall> meshes;
-    MeshContacts contacts;
-    HertzMindlin::Params params = make_params(glass(0.5), glass(0.5), PairKind::particle_wall);
-    WallBridgeParams bridges = wall_bridge_params();
-    Vec3 gravity = Vec3::Zero();
-    double t = 0.0;
-
+/// One wet sphere on mesh walls that take bridges (MeshSim with the paper's wall bridges).
+struct WetMeshSim : MeshSim {
+    WetMeshSim()
+    {
+        params = make_params(glass(0.5), glass(0.5), PairKind::particle_wall);
+        bridges = wall_bridge_params();
+    }
     void add_mesh(const TriangleSoup& soup)
     {
         meshes.emplace_back(build_triangle_mesh(soup, 0.0), MeshMotion{}, 2.0 * k_radius,
-                            mesh_bridge_reach({bridges}, k_radius));
-    }
-    void compute_forces()
-    {
-        reset_forces_to_gravity(store, gravity);
-        contacts.bin(store, meshes, k_radius, t);
-        add_mesh_wall_forces<HertzMindlin>(store, meshes, contacts, {{params}}, t, k_dt);
-        apply_mesh_wall_bridges(store, meshes, contacts, {bridges}, t);
-    }
-    void step()
-    {
-        kick_half(store, k_dt);
-        drift(store, k_dt);
-        t += k_dt;
-        compute_forces();
-        kick_half(store, k_dt);
+                            mesh_bridge_reach({*bridges}, k_radius));
     }
     [[nodiscard]] std::size_t slots() const { return contacts.slots_of(0) == nullptr ? 0 : contacts.slots_of(0)->size(); }
     [[nodiscard]] double bridge_liquid() const
@@ -169,8 +134,8 @@ TEST_CASE("A bridged sphere hanging apart from a mesh keeps its one bridge while
     REQUIRE(mesh.slots() == 1);
     REQUIRE(mesh.contacts.slots_of(0)->front().history.wet);
     const double gap = 20e-6;  // far below the rupture distance of V_max,w, 0.68 mm
-    REQUIRE(gap < rupture_distance(mesh.bridges.bridge, k_v_max_w));
-    const double f_expected = capillary_force(mesh.bridges.bridge, 2.0 * k_radius, k_v_max_w, gap);
+    REQUIRE(gap < rupture_distance(mesh.bridges->bridge, k_v_max_w));
+    const double f_expected = capillary_force(mesh.bridges->bridge, 2.0 * k_radius, k_v_max_w, gap);
     for (int k = 0; k <= 400; ++k) {
         // prescribed: 20 um above the plane, 8 mm along a slanted line over edges and vertices
         mesh.store.x[0] = Vec3(-0.004 + 2e-5 * k, -0.0031 + 1.3e-5 * k, k_radius + gap);

@@ -1,9 +1,7 @@
 // Mesh walls (issue #17 item 2): a flat mesh acts as the analytic plane (impacts, sliding and
 // rolling across its edges, a moving belt), a sphere comes to rest in the vertex of a triangulated
 // bowl, and the binning finds every triangle within reach.
-#include "physics/hertz_mindlin.hpp"
-#include "physics/mesh_wall_forces.hpp"
-#include "physics_fixtures.hpp"
+#include "mesh_fixtures.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,20 +15,6 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-/// The plane z = 0 over [-L, L]^2 as an n x n grid of squares, each cut in two triangles.
-TriangleSoup flat_grid(double half_width, int n)
-{
-    TriangleSoup soup;
-    const double h = 2.0 * half_width / n;
-    const auto node = [&](int i, int j) { return Vec3(-half_width + i * h, -half_width + j * h, 0.0); };
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            soup.push_back({node(i, j), node(i + 1, j), node(i + 1, j + 1)});
-            soup.push_back({node(i, j), node(i + 1, j + 1), node(i, j + 1)});
-        }
-    return soup;
-}
-
 /// A cone opening upwards with its apex at the origin: n triangles, rim radius 1 cm at height
 /// `rise`.
 TriangleSoup cone(int n, double rise)
@@ -43,32 +27,6 @@ TriangleSoup cone(int n, double rise)
     }
     return soup;
 }
-
-/// One sphere on mesh walls with gravity: velocity Verlet as MiniSim, the mesh binned at every
-/// step with a margin of one radius (so any motion within a step stays covered).
-struct MeshSim {
-    ParticleStore store;
-    std::vector<MeshWall> meshes;
-    MeshContacts contacts;
-    HertzMindlin::Params params = make_params(glass(0.9), glass(0.9), PairKind::particle_wall);
-    Vec3 gravity = Vec3::Zero();
-    double t = 0.0;
-
-    void compute_forces()
-    {
-        reset_forces_to_gravity(store, gravity);
-        contacts.bin(store, meshes, k_radius, t);
-        add_mesh_wall_forces<HertzMindlin>(store, meshes, contacts, {{params}}, t, k_dt);
-    }
-    void step()
-    {
-        kick_half(store, k_dt);
-        drift(store, k_dt);
-        t += k_dt;
-        compute_forces();
-        kick_half(store, k_dt);
-    }
-};
 
 MeshWall fixed_mesh(const TriangleSoup& soup, const MeshMotion& motion = {})
 {
