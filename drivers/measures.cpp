@@ -24,7 +24,6 @@ std::vector<double> mesh_bridge_liquid(const Simulation& sim)
 
 }  // namespace
 
-
 double total_kinetic_energy(const Simulation& sim)
 {
     return parallel::allreduce(kinetic_energy(sim.particles()), parallel::Op::Sum, sim.comm());

@@ -14,8 +14,8 @@ bool precedes(const MeshContact& a, const MeshContact& b) noexcept
     return a.triangle < b.triangle;
 }
 
-/// Whether contact c on an edge or a vertex is shadowed: a touching contact on a triangle of
-/// that edge or vertex precedes it.
+/// Whether contact c on an edge or a vertex is shadowed: a near contact on a triangle of that
+/// edge or vertex precedes it.
 bool shadowed(const TriangleMesh& mesh, const std::vector<MeshContact>& near, const MeshContact& c) noexcept
 {
     const bool on_edge = c.feature == TriangleFeature::edge;
@@ -27,10 +27,6 @@ bool shadowed(const TriangleMesh& mesh, const std::vector<MeshContact>& near, co
     }
     return false;
 }
-
-}  // namespace
-
-namespace {
 
 /// The contact of the sphere (x, r) with triangle t whose closest point to x is q.
 MeshContact contact_at(const TriangleMesh& mesh, const Vec3& x, double r, std::uint32_t t, const ClosestPoint& q) noexcept
