@@ -68,6 +68,8 @@ def cross_code(c):
              ("wetdem − LAMMPS, 25 RPM", R.dry_key(25), "peers/lammps_rpm=25"),
              ("wetdem − LAMMPS, 45 RPM", R.dry_key(45), "peers/lammps_rpm=45"),
              ("wetdem − LIGGGHTS, 25 RPM", R.dry_key(25), "peers/liggghts_rpm=25"),
+             ("wetdem constant_torque − LIGGGHTS, 25 RPM (like for like)",
+              "dry_rolling/particle.rolling_model=constant_torque", "peers/liggghts_rpm=25"),
              ("constant_torque − epsd2 (wetdem), 25 RPM", "dry_rolling/particle.rolling_model=constant_torque",
               R.dry_key(25))]
     for label, a_key, b_key in pairs:
@@ -75,8 +77,7 @@ def cross_code(c):
         if missing:
             rows.append([label, "", "", "", "pending: needs " + ", ".join(missing)])
             continue
-        a, b = c.get(a_key).window.angle, c.get(b_key).window.angle
-        d, se = stats.difference(a.mean, a.se, b.mean, b.se)
+        a, b, d, se = c.angle_difference(a_key, b_key)
         if not np.isfinite(d) or not np.isfinite(se):
             verdict = "**inconclusive**: no angle"
         elif stats.agree(d, se):

@@ -183,6 +183,13 @@ class Campaign:
     def missing(self, keys):
         return [k for k in keys if k not in self.present]
 
+    def angle_difference(self, a_key, b_key):
+        """(angle a, angle b, d = a - b, SE of d) over the runs' windows; None if one is missing."""
+        if self.missing([a_key, b_key]):
+            return None
+        a, b = self.get(a_key).window.angle, self.get(b_key).window.angle
+        return (a, b) + stats.difference(a.mean, a.se, b.mean, b.se)
+
 
 def dry_key(rpm):
     return "dry_rpm/drum.rpm=%d" % rpm

@@ -12,7 +12,10 @@
     "pending", an empty runs directory makes them all pending; (d') the "Mesh walls (issue #17)" row:
     the synthetic STL drum (the 25 RPM drum with its own noise) is "reproduced", the same with its
     angle series raised by 3 degrees "not reproduced", and it is pending without its run; its run has
-    a row with a steady-state check in the runs table; (e) --check passes on a fresh output,
+    a row with a steady-state check in the runs table; (d'') the cross-code table has its six rows
+    (the like-for-like wetdem constant_torque − LIGGGHTS among them), each with a verdict; (d''') --readme writes
+    README's headline block in place (the 25 RPM angle, the run count, the cross-code rows), --check
+    catches an edited block, a file without markers is refused; (e) --check passes on a fresh output,
     fails on a changed REPORT.md, a changed or stale PNG, and passes on the committed validation/ files.
 Prints "test_report.py: OK" at the end.
 """
@@ -31,6 +34,7 @@ VALIDATION = os.path.dirname(HERE)
 REPO = os.path.dirname(VALIDATION)
 sys.path.insert(0, VALIDATION)
 from reportlib import stats  # noqa: E402
+from reportlib.runs import WINDOW, expected  # noqa: E402
 from reportlib.figures import FIGURES  # noqa: E402
 
 PY = "/usr/bin/python3"
@@ -78,6 +82,21 @@ def check_statistics():
         fail("a constant series has a non-zero SE")
 
 
+EXPECTED = expected()
+
+
+def dry25_angle(runs):
+    """(mean, SE) of the synthetic 25 RPM dry run's angle over its last WINDOW s, from its series.csv."""
+    with open(os.path.join(runs, "dry_rpm", "drum.rpm=25", "series.csv")) as f:
+        head = f.readline().strip().split(",")
+        rows = [ln.strip().split(",") for ln in f if ln.strip()]
+    t = np.array([float(r[head.index("time")]) for r in rows])
+    a = np.array([float(r[head.index("angle_of_repose_deg")]) for r in rows])
+    sel = (t >= t[-1] - WINDOW - 1e-9) & np.isfinite(a)
+    m = stats.Mean(a[sel])
+    return m.mean, m.se
+
+
 def report(runs, out, *extra):
     r = subprocess.run(["nice", "-n", "19", REPORT, "--runs", runs, "--out", out] + list(extra),
                        capture_output=True, text=True)
@@ -117,6 +136,73 @@ def shift_angle(series_csv, offset):
         out.append(",".join(cells))
     with open(series_csv, "w") as f:
         f.write("\n".join(out) + "\n")
+
+
+CROSS_ROWS = ["wetdem − LAMMPS, 5 RPM", "wetdem − LAMMPS, 25 RPM", "wetdem − LAMMPS, 45 RPM",
+              "wetdem − LIGGGHTS, 25 RPM", "wetdem constant_torque − LIGGGHTS, 25 RPM (like for like)",
+              "constant_torque − epsd2 (wetdem), 25 RPM"]
+
+
+def cross_code_verdicts(path):
+    """{comparison label (without the peer's rolling note): verdict} of "Cross-code comparison"."""
+    text = open(path, encoding="utf-8").read()
+    part = text.split("## Cross-code comparison and rolling model")[1].split("\n## ")[0]
+    rows = [re.split(r"(?<!\\)\|", ln) for ln in part.splitlines()
+            if ln.startswith("| ") and not ln.startswith("| comparison |")]
+    return {re.sub(r" \(\w+ rolling: [^)]*\)$", "", r[1].strip()): r[-2].strip() for r in rows}
+
+
+def check_cross_code(report_md):
+    """Every cross-code row, the like-for-like LIGGGHTS one included, is there with a verdict."""
+    vs = cross_code_verdicts(report_md)
+    if sorted(vs) != sorted(CROSS_ROWS):
+        fail("cross-code rows %s, expected %s" % (sorted(vs), sorted(CROSS_ROWS)))
+    bad = {k: v for k, v in vs.items() if not re.match(r"^\*\*(agree|differ|inconclusive)\*\*", v)}
+    if bad:
+        fail("cross-code rows without a verdict: %s" % bad)
+    print("  cross-code: %d rows with a verdict, the like-for-like LIGGGHTS row included" % len(vs))
+
+
+HEADLINE_BEGIN = "<!-- validation headline: begin (written by validation/report; do not edit) -->"
+HEADLINE_END = "<!-- validation headline: end -->"
+
+
+def check_headline(runs, out):
+    """(d'''): --readme writes the headline block between its markers from the runs (text around it
+    kept), --check catches an edited block, and a file without the markers is refused in one line."""
+    readme = os.path.join(out, "README_headline.md")
+    with open(readme, "w", encoding="utf-8") as f:
+        f.write("# before\n\n%s\nstale\n%s\n\n# after\n" % (HEADLINE_BEGIN, HEADLINE_END))
+    rc, log = report(runs, os.path.join(out, "headline_out"), "--readme", readme)
+    if rc:
+        fail("report --readme failed:\n" + log)
+    text = open(readme, encoding="utf-8").read()
+    if not text.startswith("# before\n\n" + HEADLINE_BEGIN) or not text.endswith(HEADLINE_END + "\n\n# after\n") \
+            or "stale" in text:
+        fail("the headline block is not replaced in place:\n" + text)
+    dry25 = "%.2f ± %.2f°" % (dry25_angle(runs))
+    n_runs = len([k for k in EXPECTED if os.path.isfile(os.path.join(runs, k, "summary.json"))])
+    for want in ("%d of %d runs done" % (n_runs, len(EXPECTED)), dry25,
+                 "| wetdem − LIGGGHTS at 25 RPM, both constant-torque rolling (like for like) |",
+                 "| STL mesh drum − analytic drum (wetdem), 25 RPM |"):
+        if want not in text:
+            fail("the headline lacks %r:\n%s" % (want, text))
+    rc, log = report(runs, os.path.join(out, "headline_out"), "--readme", readme, "--check")
+    if rc:
+        fail("--check fails on a freshly written headline:\n" + log)
+    with open(readme, "w", encoding="utf-8") as f:
+        f.write(text.replace(dry25, "99.99 ± 0.01°"))
+    rc, log = report(runs, os.path.join(out, "headline_out"), "--readme", readme, "--check")
+    if rc == 0 or "README_headline.md: its validation headline differs" not in log:
+        fail("--check passes an edited headline:\n" + log)
+    with open(readme, "w", encoding="utf-8") as f:
+        f.write("# no markers\n")
+    rc, log = report(runs, os.path.join(out, "headline_out"), "--readme", readme)
+    lines = [ln for ln in log.splitlines() if ln.strip()]
+    if rc == 0 or len(lines) != 1 or not lines[0].startswith("validation/report: error:") or "markers" not in lines[0]:
+        fail("a README without headline markers is not refused in one error line:\n" + log)
+    print("  headline: written in place (%s at 25 RPM), stale block caught by --check, no markers refused"
+          % dry25)
 
 
 def check_mesh_row(runs, out):
@@ -178,6 +264,8 @@ def main():
         fail("%d claim rows, without a verdict: %s" % (len(verdicts), bad[:3]))
     print("  %d claim rows, all with a verdict; %d figures; two generations identical" % (len(verdicts), len(FIGURES)))
     check_mesh_row(runs, out)
+    check_cross_code(os.path.join(one, "REPORT.md"))
+    check_headline(runs, out)
 
     subset = os.path.join(out, "subset")
     shutil.copytree(runs, subset)
