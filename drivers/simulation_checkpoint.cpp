@@ -157,8 +157,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.audits_passed = audits_passed_;
     out.initial_particles = census_.count;
     out.initial_id_checksum = census_.id_checksum;
-    out.particles = store_;
-    out.particles.clear_ghosts();
+    out.live_particles = &store_;  // written from the store itself (its owned particles): no copy
     for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
     out.meshes = static_cast<int>(meshes_.size());
     for (const physics::MeshSlotRecord& r : mesh_contacts_.slot_records(store_))

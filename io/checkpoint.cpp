@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <regex>
 #include <stdexcept>
@@ -61,21 +62,6 @@ PlainHistory plain(const ContactHistory& h)
     return p;
 }
 
-/// One particle's checkpoint fields as bytes (ParticleStore::pack), behind its id (the sort key).
-struct ParticleRow {
-    std::uint64_t id;
-    std::byte fields[ParticleStore::bytes_per_particle(in_checkpoint)];
-};
-
-struct ContactRow {
-    std::uint64_t first, second;
-    PlainHistory h;
-};
-
-struct MeshContactRow {
-    std::uint64_t ids[4];  // particle, slot index, mesh, triangle
-    PlainHistory h;
-};
 
 /// The history members of `n_per_row` histories per row, as the datasets store them.
 struct HistoryColumns {
@@ -181,20 +167,46 @@ std::vector<std::pair<std::string, std::vector<hsize_t>>> field_datasets(const F
     }
 }
 
-/// Writes one field's rows of this rank (block `rows`) into group g. Collective.
-template <class T>
-void write_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, const RowBlock& rows, std::size_t walls, MPI_Comm comm,
-                 h5::H5Status& status)
+/// `local` (per_record histories for each of this rank's records, in record order) in the id
+/// order of `order`; each member of `local` is freed as soon as it is moved. Collective.
+HistoryColumns ordered(const KeyOrder& order, HistoryColumns&& local, std::size_t per_record)
 {
+    const auto move_member = [&order](auto& member, std::size_t per) {
+        auto sorted = order.apply(member, per);
+        std::remove_reference_t<decltype(member)>().swap(member);
+        return sorted;
+    };
+    HistoryColumns out;
+    out.tangential = move_member(local.tangential, 3 * per_record);
+    out.rolling = move_member(local.rolling, 3 * per_record);
+    out.share_first = move_member(local.share_first, per_record);
+    out.share_second = move_member(local.share_second, per_record);
+    out.flags = move_member(local.flags, per_record);
+    return out;
+}
+
+/// Writes one field of this rank's owned particles (the first `owned` of `column`, in slot order)
+/// as its datasets, in the id order of `order`; only one field's copies exist at a time. Collective.
+template <class T>
+void write_ordered_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, std::size_t owned, const KeyOrder& order,
+                         std::size_t walls, MPI_Comm comm, h5::H5Status& status)
+{
+    const RowBlock& rows = order.block();
     if constexpr (std::is_same_v<T, WallHistorySet>) {
         h5::Handle w = h5::create_group(g, f.name, status);
-        HistoryColumns history;
-        history.resize(column.size() * walls);
-        for (std::size_t i = 0; i < column.size(); ++i)
-            for (std::size_t j = 0; j < walls; ++j) history.set(i * walls + j, plain(column[i][j]));
-        write_histories(w.get(), rows, {walls}, history, comm, status);
+        HistoryColumns local;
+        local.resize(owned * walls);
+        for (std::size_t i = 0; i < owned; ++i)
+            for (std::size_t j = 0; j < walls; ++j) local.set(i * walls + j, plain(column[i][j]));
+        write_histories(w.get(), rows, {walls}, ordered(order, std::move(local), walls), comm, status);
+    } else if constexpr (std::is_same_v<T, Vec3>) {
+        std::vector<double> local(3 * owned);
+        for (std::size_t i = 0; i < owned; ++i)
+            for (int d = 0; d < 3; ++d) local[3 * i + static_cast<std::size_t>(d)] = column[i][d];
+        h5::write_rows(g, f.name, rows, row_shape(column), order.apply(local, 3).data(), f.unit, comm, status);
     } else {
-        write_plain_field(g, f, column, rows, comm, status);
+        static_assert(is_plain_field<T>, "a checkpoint field is plain or a wall history set");
+        h5::write_rows(g, f.name, rows, row_shape(column), order.apply(column.data(), owned, 1).data(), f.unit, comm, status);
     }
 }
 
@@ -433,34 +445,47 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 // write
 // ---------------------------------------------------------------------------------------------
 
+CheckpointState detached(CheckpointState state)
+{
+    if (state.live_particles) {
+        state.particles = *state.live_particles;
+        state.particles.clear_ghosts();
+        state.live_particles = nullptr;
+    }
+    return state;
+}
+
 void write_checkpoint(const std::string& path, const CheckpointState& state, MPI_Comm comm)
 {
     if (state.walls < 0 || state.walls > k_max_walls)
         throw std::invalid_argument("write_checkpoint: walls = " + std::to_string(state.walls) + " is out of range");
     const auto walls = static_cast<std::size_t>(state.walls);
-    const std::vector<ParticleRow> prows = packed_rows<in_checkpoint, ParticleRow>(state.particles);
-    std::vector<ContactRow> crows(state.contacts.size());
-    for (std::size_t k = 0; k < crows.size(); ++k)
-        crows[k] = {state.contacts[k].first, state.contacts[k].second, plain(state.contacts[k].history)};
-
-    std::vector<MeshContactRow> mrows(state.mesh_contacts.size());
-    for (std::size_t k = 0; k < mrows.size(); ++k) {
-        const MeshContactRecord& r = state.mesh_contacts[k];
-        mrows[k] = {{r.particle, r.index, r.mesh, r.triangle}, plain(r.history)};
+    const ParticleStore& particles = state.live_particles ? *state.live_particles : state.particles;
+    const std::size_t owned = particles.num_owned();
+    std::vector<OrderKey> keys(owned);
+    for (std::size_t i = 0; i < owned; ++i) keys[i] = {particles.gid[i], 0};
+    const KeyOrder p(keys, comm);
+    keys.resize(state.contacts.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {state.contacts[k].first, state.contacts[k].second};
+    const KeyOrder c(keys, comm);
+    std::optional<KeyOrder> mc;  // only with meshes (the same on every rank): no collective otherwise
+    if (state.meshes > 0) {
+        keys.resize(state.mesh_contacts.size());
+        for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {state.mesh_contacts[k].particle, state.mesh_contacts[k].index};
+        mc.emplace(keys, comm);
     }
-
-    RowBlock pb, cb, mb;
-    const auto p = order_by_key(prows, [](const ParticleRow& r) { return OrderKey{r.id, 0}; }, pb, comm);
-    const auto c = order_by_key(crows, [](const ContactRow& r) { return OrderKey{r.first, r.second}; }, cb, comm);
-    std::vector<MeshContactRow> mc;  // only with meshes (the same on every rank): no collective otherwise
-    if (state.meshes > 0) mc = order_by_key(mrows, [](const MeshContactRow& r) { return OrderKey{r.ids[0], r.ids[1]}; }, mb, comm);
+    std::vector<OrderKey>().swap(keys);
+    const RowBlock& pb = p.block();
+    const RowBlock& cb = c.block();
+    const RowBlock mb = mc ? mc->block() : RowBlock{};
 
     const std::string tmp = path + ".tmp";
     const std::string context = "checkpoint '" + path + "'";
     h5::H5Status status;
     const std::uint64_t size_bound =
-        pb.total * (sizeof(ParticleRow) - (k_max_walls - walls) * sizeof(WallHistory)) + cb.total * sizeof(ContactRow) +
-        mb.total * sizeof(MeshContactRow) +
+        pb.total * (sizeof(std::uint64_t) + ParticleStore::bytes_per_particle(in_checkpoint) -
+                    (k_max_walls - walls) * sizeof(WallHistory)) +
+        cb.total * (2 * sizeof(std::uint64_t) + sizeof(PlainHistory)) + mb.total * (4 * sizeof(std::uint64_t) + sizeof(PlainHistory)) +
         (state.map_sums.size() + state.angle_series.size()) * sizeof(double) + state.case_text.size() +
         state.case_dir.size() + join_lines(state.overrides).size() + join_lines(state.run_commits).size() +
         k_hdf5_metadata_allowance;
@@ -497,34 +522,38 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     h5::write_attribute(root, "initial_id_checksum", state.initial_id_checksum, status);
     {
         h5::Handle g = h5::create_group(root, "particles", status);
-        const ParticleStore sorted = unpacked_store<in_checkpoint>(p);  // this rank's block of the id order
-        sorted.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
+        particles.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
             if ((f.policies & with_species_only) != 0 && !state.with_species) return;
-            write_field(g.get(), f, column, pb, walls, comm, status);
+            write_ordered_field(g.get(), f, column, owned, p, walls, comm, status);
         });
     }
     {
-        std::vector<std::uint64_t> ids(2 * c.size());
+        std::vector<std::uint64_t> ids(2 * state.contacts.size());
         HistoryColumns hist;
-        hist.resize(c.size());
-        for (std::size_t k = 0; k < c.size(); ++k) {
-            ids[2 * k] = c[k].first;
-            ids[2 * k + 1] = c[k].second;
-            hist.set(k, c[k].h);
+        hist.resize(state.contacts.size());
+        for (std::size_t k = 0; k < state.contacts.size(); ++k) {
+            ids[2 * k] = state.contacts[k].first;
+            ids[2 * k + 1] = state.contacts[k].second;
+            hist.set(k, plain(state.contacts[k].history));
         }
-        write_keyed_histories(root, "contacts", cb, 2, ids, hist, "", comm, status);
+        write_keyed_histories(root, "contacts", cb, 2, c.apply(ids, 2), ordered(c, std::move(hist), 1), "", comm, status);
     }
-    if (state.meshes > 0) {
+    if (mc) {
         h5::write_attribute(root, "meshes", static_cast<std::int64_t>(state.meshes), status);
         h5::write_attribute(root, "mesh_contacts", static_cast<std::uint64_t>(mb.total), status);
-        std::vector<std::uint64_t> ids(4 * mc.size());
+        std::vector<std::uint64_t> ids(4 * state.mesh_contacts.size());
         HistoryColumns hist;
-        hist.resize(mc.size());
-        for (std::size_t k = 0; k < mc.size(); ++k) {
-            std::copy(std::begin(mc[k].ids), std::end(mc[k].ids), &ids[4 * k]);
-            hist.set(k, mc[k].h);
+        hist.resize(state.mesh_contacts.size());
+        for (std::size_t k = 0; k < state.mesh_contacts.size(); ++k) {
+            const MeshContactRecord& r = state.mesh_contacts[k];
+            ids[4 * k] = r.particle;
+            ids[4 * k + 1] = r.index;
+            ids[4 * k + 2] = r.mesh;
+            ids[4 * k + 3] = r.triangle;
+            hist.set(k, plain(r.history));
         }
-        write_keyed_histories(root, "mesh_contacts", mb, 4, ids, hist, "particle id, slot index, mesh, triangle", comm, status);
+        write_keyed_histories(root, "mesh_contacts", mb, 4, mc->apply(ids, 4), ordered(*mc, std::move(hist), 1),
+                              "particle id, slot index, mesh, triangle", comm, status);
     }
     {
         h5::Handle g = h5::create_group(root, "observables", status);

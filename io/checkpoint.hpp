@@ -82,6 +82,10 @@ struct CheckpointState {
     /// read: whether the file has it (without it every particle is species 0).
     bool with_species = false;
     CheckpointParticles particles;
+    /// Write only: when set, the owned particles of this store are written instead of
+    /// `particles` (the live store of a run, so that a checkpoint does not copy it; it must
+    /// outlive the write).
+    const ParticleStore* live_particles = nullptr;
     std::vector<ContactRecord> contacts;
     /// Mesh walls of the case (0: none; then the file has no mesh contacts) and the mesh
     /// contacts of this rank's particles (write), or a slab of all of them in (particle, index)
@@ -106,6 +110,10 @@ struct CheckpointState {
     std::uint64_t total_particles = 0, total_contacts = 0, total_mesh_contacts = 0;
     std::int64_t written_by_ranks = 0;
 };
+
+/// `state` with its own copy of the live store's owned particles in `particles` (and
+/// live_particles cleared): for a caller that edits the particles before writing them.
+[[nodiscard]] CheckpointState detached(CheckpointState state);
 
 /// Writes `state` collectively to `path` (through `path`.tmp and a rename, so a file under the
 /// final name is always complete). \throws OutputError on every rank.

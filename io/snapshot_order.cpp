@@ -1,57 +1,126 @@
-// Bucketing of records by key range for id-ordered collective output (see snapshot_order.hpp).
+// The plan of the id order for collective output and the moves of columns along it (see
+// snapshot_order.hpp).
 #include "io/snapshot_order.hpp"
 
 #include "parallel/comm.hpp"
 
+#include <algorithm>
 #include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
 
-namespace wetdem::io::detail {
+namespace wetdem::io {
 
-std::vector<std::vector<std::byte>> exchange_by_bucket(const std::vector<std::uint64_t>& majors,
-                                                       const std::vector<std::byte>& packed, std::size_t record_bytes,
-                                                       MPI_Comm comm)
+namespace {
+
+/// The rank of each major key's bucket: [min, max] of all ranks' keys cut into P equal intervals.
+/// Collective (one allreduce on more than one rank).
+std::vector<std::size_t> bucket_ranks(const std::vector<OrderKey>& keys, MPI_Comm comm)
 {
-    const int n_ranks = parallel::size(comm);
-    if (n_ranks == 1) return {packed};
-
-    // global [lo, hi] of the keys in one reduction: max(hi) and max(~lo) = ~min(lo)
+    const auto n_ranks = static_cast<std::uint64_t>(parallel::size(comm));
+    if (n_ranks == 1) return std::vector<std::size_t>(keys.size(), 0);  // (and the width below would overflow for the full range)
     std::uint64_t lo = std::numeric_limits<std::uint64_t>::max(), hi = 0;
-    for (const std::uint64_t k : majors) {
-        lo = std::min(lo, k);
-        hi = std::max(hi, k);
+    for (const OrderKey& k : keys) {
+        lo = std::min(lo, k.major);
+        hi = std::max(hi, k.major);
     }
-    std::vector<unsigned long long> range{hi, ~lo};
+    std::vector<unsigned long long> range{hi, ~lo};  // max(hi) and max(~lo) = ~min(lo)
     parallel::allreduce(range, parallel::Op::Max, comm);
     hi = range[0];
     lo = ~range[1];
+    std::vector<std::size_t> dest(keys.size(), 0);
+    if (lo > hi) return dest;  // no keys anywhere
+    // bucket width ceil((hi - lo + 1) / P) without overflow; bucket = (key - lo) / width < P
+    const std::uint64_t width = (hi - lo) / n_ranks + 1;
+    for (std::size_t k = 0; k < keys.size(); ++k) dest[k] = static_cast<std::size_t>((keys[k].major - lo) / width);
+    return dest;
+}
 
-    std::vector<std::vector<std::byte>> send(static_cast<std::size_t>(n_ranks));
-    if (lo <= hi) {
-        // bucket width ceil((hi - lo + 1) / P) without overflow; bucket = (key - lo) / width < P
-        const std::uint64_t width = (hi - lo) / static_cast<std::uint64_t>(n_ranks) + 1;
-        for (std::size_t k = 0; k < majors.size(); ++k) {
-            const auto dest = static_cast<std::size_t>((majors[k] - lo) / width);
-            auto& buf = send[dest];
-            buf.insert(buf.end(), packed.begin() + static_cast<std::ptrdiff_t>(k * record_bytes),
-                       packed.begin() + static_cast<std::ptrdiff_t>((k + 1) * record_bytes));
+/// A received key and where it came from: the order of equal keys.
+struct Arrival {
+    OrderKey key;
+    std::uint64_t source_rank, source_slot;
+    bool operator<(const Arrival& o) const noexcept
+    {
+        if (!(key == o.key)) return key < o.key;
+        return source_rank != o.source_rank ? source_rank < o.source_rank : source_slot < o.source_slot;
+    }
+};
+
+}  // namespace
+
+KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(comm), records_(keys.size())
+{
+    const auto n_ranks = static_cast<std::size_t>(parallel::size(comm));
+    const std::vector<std::size_t> dest = bucket_ranks(keys, comm);
+    send_count_.assign(n_ranks, 0);
+    for (const std::size_t d : dest) ++send_count_[d];
+    send_order_.resize(records_);
+    std::iota(send_order_.begin(), send_order_.end(), std::size_t{0});
+    std::stable_sort(send_order_.begin(), send_order_.end(), [&dest](std::size_t a, std::size_t b) { return dest[a] < dest[b]; });
+
+    std::vector<std::vector<std::byte>> send(n_ranks);
+    for (const std::size_t k : send_order_) {
+        auto& buf = send[dest[k]];
+        const auto* p = reinterpret_cast<const std::byte*>(&keys[k]);
+        buf.insert(buf.end(), p, p + sizeof(OrderKey));
+    }
+    const auto received = n_ranks == 1 ? send : parallel::exchange_bytes(send, comm);
+
+    std::vector<Arrival> arrivals;
+    for (std::size_t r = 0; r < received.size(); ++r) {
+        const std::size_t n = received[r].size() / sizeof(OrderKey);
+        for (std::size_t j = 0; j < n; ++j) {
+            Arrival a{};
+            std::memcpy(&a.key, received[r].data() + j * sizeof(OrderKey), sizeof(OrderKey));
+            a.source_rank = r;
+            a.source_slot = j;
+            arrivals.push_back(a);
         }
     }
-    return parallel::exchange_bytes(send, comm);
-}
+    std::vector<std::size_t> by_key(arrivals.size());
+    std::iota(by_key.begin(), by_key.end(), std::size_t{0});
+    std::sort(by_key.begin(), by_key.end(), [&arrivals](std::size_t a, std::size_t b) { return arrivals[a] < arrivals[b]; });
+    place_.resize(arrivals.size());
+    for (std::size_t row = 0; row < by_key.size(); ++row) place_[by_key[row]] = row;
 
-h5::RowBlock rank_ordered_block(std::uint64_t count, MPI_Comm comm)
-{
-    const int n_ranks = parallel::size(comm), me = parallel::rank(comm);
-    std::vector<unsigned long long> counts(static_cast<std::size_t>(n_ranks), 0);
-    counts[static_cast<std::size_t>(me)] = count;
+    const int me = parallel::rank(comm);
+    std::vector<unsigned long long> counts(n_ranks, 0);
+    counts[static_cast<std::size_t>(me)] = arrivals.size();
     parallel::allreduce(counts, parallel::Op::Sum, comm);  // an allgather of one number per rank
-    h5::RowBlock block;
-    block.count = count;
-    for (int r = 0; r < n_ranks; ++r) {
-        if (r < me) block.offset += counts[static_cast<std::size_t>(r)];
-        block.total += counts[static_cast<std::size_t>(r)];
+    block_.count = arrivals.size();
+    for (std::size_t r = 0; r < n_ranks; ++r) {
+        if (r < static_cast<std::size_t>(me)) block_.offset += counts[r];
+        block_.total += counts[r];
     }
-    return block;
 }
 
-}  // namespace wetdem::io::detail
+void KeyOrder::check_size(std::size_t size, std::size_t per_record) const
+{
+    if (size != per_record * records_)
+        throw std::invalid_argument("KeyOrder::apply: " + std::to_string(size) + " values for " + std::to_string(records_) +
+                                    " records of " + std::to_string(per_record));
+}
+
+void KeyOrder::move_bytes(const std::byte* in, std::size_t bytes, std::byte* out) const
+{
+    if (send_count_.size() == 1) {  // one rank: the received values are the sent ones, in place order
+        for (std::size_t j = 0; j < records_; ++j) std::memcpy(out + place_[j] * bytes, in + send_order_[j] * bytes, bytes);
+        return;
+    }
+    std::vector<std::vector<std::byte>> send(send_count_.size());
+    std::size_t next = 0;
+    for (std::size_t r = 0; r < send.size(); ++r) {
+        send[r].resize(send_count_[r] * bytes);
+        for (std::size_t j = 0; j < send_count_[r]; ++j, ++next)
+            std::memcpy(send[r].data() + j * bytes, in + send_order_[next] * bytes, bytes);
+    }
+    const auto received = parallel::exchange_bytes(send, comm_);
+    send.clear();
+    std::size_t k = 0;
+    for (const auto& buf : received)
+        for (std::size_t j = 0; j < buf.size() / (bytes ? bytes : 1); ++j, ++k) std::memcpy(out + place_[k] * bytes, buf.data() + j * bytes, bytes);
+}
+
+}  // namespace wetdem::io

@@ -2,27 +2,31 @@
 // Global id order for collective output, without gathering anything on one rank.
 //
 // Records (a particle, a contact) carry a key (major, minor), e.g. (gid, 0) or the two ids of a
-// contact. order_by_key() redistributes them so that rank r holds the r-th contiguous piece of
-// the globally sorted sequence, and tells each rank where its piece starts. Each rank then writes
-// its piece as one contiguous block of rows (one collective write per dataset, see
-// h5::write_rows).
+// contact. A KeyOrder, made once from the keys of this rank's records, tells where each record
+// goes so that rank r holds the r-th contiguous piece of the globally sorted sequence, and where
+// its piece starts; then it moves any column of values of those records (one field at a time)
+// into that order. Each rank writes its piece as one contiguous block of rows (one collective
+// write per dataset, see h5::write_rows).
 //
 // Scheme (bucketing by key range): the global range [min, max] of the major keys is cut into P
 // equal intervals (one MPI_MAX allreduce of {max, ~min}); every record goes to the rank of its
-// interval (one sparse all-to-all), each rank sorts what it received, and one allgather of the
-// counts gives every rank its first row. Memory per rank: the records it owns plus the ones it
-// receives (O(N / P) for ids spread evenly, as wetdem's are: 1..N), and P counts; nothing of size
-// N is held anywhere. Uneven ids only unbalance the writers, never the result.
+// interval (one sparse all-to-all of the keys), each rank sorts the keys it received, and one
+// allgather of the counts gives every rank its first row. A column then takes one sparse
+// all-to-all of its values, which land straight in their sorted place.
+//
+// Memory per rank: the plan is two indices per record (O(N / P) for ids spread evenly, as
+// wetdem's are: 1..N) and P counts; moving a column costs that column about three times over
+// (its values as sent, as received and in order), so a writer that orders field by field never
+// holds more than one field's copies at once. Nothing of size N is held anywhere. Uneven ids only
+// unbalance the writers, never the result.
 #include "io/hdf5_common.hpp"
 
 #include <mpi.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace wetdem::io {
@@ -33,42 +37,65 @@ struct OrderKey {
     bool operator==(const OrderKey& o) const noexcept { return major == o.major && minor == o.minor; }
 };
 
-namespace detail {
+class KeyOrder {
+public:
+    /// The order of this rank's records, keys[k] the key of record k. Equal keys are ordered by
+    /// the rank and index of the record that holds them. Collective.
+    KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm);
 
-/// Destination rank of every major key, and the exchange of the packed records (bytes).
-/// \pre collective over comm
-std::vector<std::vector<std::byte>> exchange_by_bucket(const std::vector<std::uint64_t>& majors,
-                                                       const std::vector<std::byte>& packed, std::size_t record_bytes,
-                                                       MPI_Comm comm);
+    /// This rank's rows of the global order: [block().offset, block().offset + block().count).
+    [[nodiscard]] const h5::RowBlock& block() const noexcept { return block_; }
 
-/// Row block of `count` local rows in rank order (allgather of the counts). Collective.
-h5::RowBlock rank_ordered_block(std::uint64_t count, MPI_Comm comm);
+    /// `values` holds `per_record` values for each of this rank's records (record k at
+    /// [k per_record, (k + 1) per_record)); returns those of this rank's rows of the global
+    /// order, in that order, `per_record` each. \pre values.size() == per_record x records. Collective.
+    template <class T>
+    [[nodiscard]] std::vector<T> apply(const std::vector<T>& values, std::size_t per_record = 1) const
+    {
+        return apply(values.data(), values.size(), per_record);
+    }
 
-}  // namespace detail
+    /// The same for `count` values at `values` (e.g. the owned part of a column with ghosts).
+    template <class T>
+    [[nodiscard]] std::vector<T> apply(const T* values, std::size_t count, std::size_t per_record) const
+    {
+        static_assert(std::is_trivially_copyable_v<T>, "KeyOrder moves values as bytes");
+        check_size(count, per_record);
+        std::vector<T> out(block_.count * per_record);
+        move_bytes(reinterpret_cast<const std::byte*>(values), per_record * sizeof(T), reinterpret_cast<std::byte*>(out.data()));
+        return out;
+    }
+
+private:
+    /// \throws std::invalid_argument unless size == per_record x this rank's records
+    void check_size(std::size_t size, std::size_t per_record) const;
+    /// Moves `bytes` bytes per record from `in` (this rank's records, in record order) to `out`
+    /// (this rank's rows, in global order). Collective.
+    void move_bytes(const std::byte* in, std::size_t bytes, std::byte* out) const;
+
+    MPI_Comm comm_;
+    std::size_t records_ = 0;
+    /// the records in the order they are sent: grouped by destination rank, rank order;
+    /// send_count_[r] of them go to rank r
+    std::vector<std::size_t> send_order_;
+    std::vector<std::size_t> send_count_;
+    /// for the k-th value received (sources in rank order, each in its send order), its row in
+    /// this rank's block
+    std::vector<std::size_t> place_;
+    h5::RowBlock block_;
+};
 
 /// Redistributes `records` over the ranks of comm and sorts them by key(record): on return this
-/// rank holds rows [block.offset, block.offset + block.count) of the global order. Equal keys
-/// keep no particular order. Collective.
+/// rank holds rows [block.offset, block.offset + block.count) of the global order (equal keys: as
+/// KeyOrder orders them). Collective.
 template <class Record, class KeyFn>
 std::vector<Record> order_by_key(const std::vector<Record>& records, KeyFn key, h5::RowBlock& block, MPI_Comm comm)
 {
-    static_assert(std::is_trivially_copyable_v<Record>, "order_by_key moves records as bytes");
-    std::vector<std::uint64_t> majors(records.size());
-    for (std::size_t k = 0; k < records.size(); ++k) majors[k] = key(records[k]).major;
-    std::vector<std::byte> packed(records.size() * sizeof(Record));
-    if (!records.empty()) std::memcpy(packed.data(), records.data(), packed.size());
-    const auto received = detail::exchange_by_bucket(majors, packed, sizeof(Record), comm);
-
-    std::vector<Record> mine;
-    for (const auto& buf : received) {
-        const std::size_t n = buf.size() / sizeof(Record);
-        const std::size_t at = mine.size();
-        mine.resize(at + n);
-        if (n > 0) std::memcpy(static_cast<void*>(mine.data() + at), buf.data(), n * sizeof(Record));
-    }
-    std::sort(mine.begin(), mine.end(), [&key](const Record& a, const Record& b) { return key(a) < key(b); });
-    block = detail::rank_ordered_block(mine.size(), comm);
-    return mine;
+    std::vector<OrderKey> keys(records.size());
+    for (std::size_t k = 0; k < records.size(); ++k) keys[k] = key(records[k]);
+    const KeyOrder order(keys, comm);
+    block = order.block();
+    return order.apply(records);
 }
 
 }  // namespace wetdem::io

@@ -78,8 +78,9 @@ void move_across_boundary(drivers::Simulation& sim, GlobalId id, const Vec3& fro
 }
 
 /// The checkpoint state without particle `id` (on the rank that holds it).
-io::CheckpointState without_particle(io::CheckpointState state, GlobalId id)
+io::CheckpointState without_particle(io::CheckpointState live, GlobalId id)
 {
+    io::CheckpointState state = io::detached(std::move(live));
     io::CheckpointParticles& p = state.particles;
     const auto at = std::find(p.gid.begin(), p.gid.end(), id) - p.gid.begin();
     if (at == static_cast<std::ptrdiff_t>(p.size())) return state;

@@ -272,7 +272,7 @@ TEST_CASE("Checkpoints with self-consistent checksums but values that make no se
     spec.case_text = "# a case\n";
     drivers::Simulation sim(spec, testing::sheared_particles(spec), comm);
     for (int k = 0; k < 20; ++k) sim.advance();
-    const io::CheckpointState good = with_case(sim.checkpoint_state(), spec);
+    const io::CheckpointState good = with_case(io::detached(sim.checkpoint_state()), spec);
     const bool has_contacts = parallel::allreduce(static_cast<long>(good.contacts.size()), parallel::Op::Sum, comm) > 0;
     REQUIRE(has_contacts);
     const int edit_rank = parallel::allreduce(good.particles.size() >= 2 ? rank : parallel::size(comm), parallel::Op::Min, comm);

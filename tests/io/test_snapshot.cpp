@@ -17,9 +17,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -190,6 +192,46 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
             INFO("dataset particles/" << name);
             if (name != "vertex") CHECK_THAT(xdmf, Contains("snapshot_000007.h5:/particles/" + name + "<"));
         }
+    }
+}
+
+TEST_CASE("A KeyOrder moves columns of several values per record into the global order, equal keys by rank and index",
+          "[io][mpi]")
+{
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const int rank = parallel::rank(comm);
+    // every rank holds keys 0..39 (major k % 10, minor k / 10) in a scrambled order: each key
+    // appears once per rank, so equal keys must come in rank order, then by index
+    std::vector<io::OrderKey> keys;
+    std::vector<double> values;  // three per record: major, minor, rank
+    for (int j = 0; j < 40; ++j) {
+        const int k = (j * 17 + 5 * rank) % 40;
+        keys.push_back({static_cast<std::uint64_t>(k % 10), static_cast<std::uint64_t>(k / 10)});
+        values.insert(values.end(), {static_cast<double>(k % 10), static_cast<double>(k / 10), static_cast<double>(rank)});
+    }
+    const io::KeyOrder order(keys, comm);
+    const std::vector<double> sorted = order.apply(values, 3);
+    REQUIRE(sorted.size() == 3 * order.block().count);
+    CHECK(static_cast<int>(order.block().total) == 40 * parallel::size(comm));
+    CHECK_THROWS_AS(order.apply(values, 2), std::invalid_argument);
+    CHECK_THROWS_AS(order.apply(values.data(), values.size() - 3, 3), std::invalid_argument);
+
+    std::vector<std::byte> bytes(sorted.size() * sizeof(double));
+    if (!sorted.empty()) std::memcpy(bytes.data(), sorted.data(), bytes.size());
+    const auto all = parallel::gather_bytes(bytes, 0, comm);
+    if (rank == 0) {
+        std::vector<double> global(all.size() / sizeof(double));
+        std::memcpy(global.data(), all.data(), all.size());
+        REQUIRE(global.size() == 3 * 40 * static_cast<std::size_t>(parallel::size(comm)));
+        long out_of_order = 0;
+        for (std::size_t r = 1; r < global.size() / 3; ++r) {
+            const double* a = &global[3 * (r - 1)];
+            const double* b = &global[3 * r];
+            out_of_order += !(std::lexicographical_compare(a, a + 3, b, b + 3));  // strictly increasing (major, minor, rank)
+        }
+        CHECK(out_of_order == 0);
+        CHECK(global[0] == 0.0);
+        CHECK(global[global.size() - 3] == 9.0);
     }
 }
 
