@@ -199,14 +199,8 @@ void write_ordered_field(hid_t g, const FieldInfo& f, const std::vector<T>& colu
         for (std::size_t i = 0; i < owned; ++i)
             for (std::size_t j = 0; j < walls; ++j) local.set(i * walls + j, plain(column[i][j]));
         write_histories(w.get(), rows, {walls}, ordered(order, std::move(local), walls), comm, status);
-    } else if constexpr (std::is_same_v<T, Vec3>) {
-        std::vector<double> local(3 * owned);
-        for (std::size_t i = 0; i < owned; ++i)
-            for (int d = 0; d < 3; ++d) local[3 * i + static_cast<std::size_t>(d)] = column[i][d];
-        h5::write_rows(g, f.name, rows, row_shape(column), order.apply(local, 3).data(), f.unit, comm, status);
     } else {
-        static_assert(is_plain_field<T>, "a checkpoint field is plain or a wall history set");
-        h5::write_rows(g, f.name, rows, row_shape(column), order.apply(column.data(), owned, 1).data(), f.unit, comm, status);
+        h5::write_rows(g, f.name, rows, row_shape(column), ordered_values(order, column, owned).data(), f.unit, comm, status);
     }
 }
 

@@ -31,18 +31,6 @@ constexpr const char* k_units =
 WETDEM_PARTICLE_FIELDS(WETDEM_CHECK_SNAPSHOT_FIELD)
 #undef WETDEM_CHECK_SNAPSHOT_FIELD
 
-/// One owned particle: its in_snapshot fields as bytes behind its id (the sort key), then its
-/// values that are not store fields (SnapshotDerived, and |flow_velocity|).
-struct ParticleRow {
-    std::uint64_t id;
-    std::byte fields[ParticleStore::bytes_per_particle(in_snapshot)];
-    double liquid;
-    double flow_velocity[3];
-    double flow_speed;
-    double granular_temperature;
-    std::int64_t bridges;
-};
-
 /// \throws std::invalid_argument unless `d` holds one value per owned particle of `particles`.
 void check_derived(const ParticleStore& particles, const SnapshotDerived& d)
 {
@@ -52,90 +40,64 @@ void check_derived(const ParticleStore& particles, const SnapshotDerived& d)
                                     ")");
 }
 
-/// The rows of the owned particles, in store order.
-std::vector<ParticleRow> particle_rows(const ParticleStore& particles, const SnapshotDerived& d)
+/// /particles: the in_snapshot store fields (ids as int64, as the XDMF Int attribute reads them),
+/// the derived values and the Polyvertex connectivity, field by field in the id order. Collective.
+void write_particles(hid_t root, const ParticleStore& particles, const SnapshotDerived& d, const KeyOrder& order,
+                     bool with_species, MPI_Comm comm, h5::H5Status& status)
 {
-    check_derived(particles, d);
-    std::vector<ParticleRow> rows = packed_rows<in_snapshot, ParticleRow>(particles);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        ParticleRow& r = rows[i];
-        r.liquid = d.liquid[i];
-        for (int c = 0; c < 3; ++c) r.flow_velocity[c] = d.flow_velocity[i][c];
-        r.flow_speed = d.flow_velocity[i].norm();
-        r.granular_temperature = d.granular_temperature[i];
-        r.bridges = d.bridges[i];
-    }
-    return rows;
-}
-
-/// Column of sorted rows: n_components values of type T at byte offset `at` of each row.
-template <class T, class Row>
-std::vector<T> column(const std::vector<Row>& rows, std::size_t at, int n_components)
-{
-    const auto n = static_cast<std::size_t>(n_components);
-    std::vector<T> out(rows.size() * n);
-    for (std::size_t k = 0; k < rows.size(); ++k)
-        std::memcpy(&out[k * n], reinterpret_cast<const char*>(&rows[k]) + at, sizeof(T) * n);
-    return out;
-}
-
-/// Writes one in_snapshot store field: ids as int64 (as the XDMF Int attribute reads them), the
-/// others as checkpoints write them. Collective.
-template <class T>
-void write_stored_field(hid_t g, const FieldInfo& f, const std::vector<T>& values, const RowBlock& rows, MPI_Comm comm,
-                        h5::H5Status& status)
-{
-    if constexpr (std::is_same_v<T, GlobalId>) {
-        const std::vector<std::int64_t> ids(values.begin(), values.end());
-        h5::write_rows(g, f.name, rows, row_shape(values), ids.data(), f.unit, comm, status);
-    } else if constexpr (is_plain_field<T>) {
-        write_plain_field(g, f, values, rows, comm, status);
-    }  // no other type is in_snapshot (checked above)
-}
-
-/// The values that are not store fields, and the Polyvertex connectivity. Collective.
-void write_derived(hid_t g, const std::vector<ParticleRow>& p, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
-{
-    h5::write_rows(g, "liquid", rows, {}, column<double>(p, offsetof(ParticleRow, liquid), 1).data(), "m^3", comm, status);
-    h5::write_rows(g, "flow_velocity", rows, {3}, column<double>(p, offsetof(ParticleRow, flow_velocity), 3).data(), "m/s", comm,
-                   status);
-    h5::write_rows(g, "flow_speed", rows, {}, column<double>(p, offsetof(ParticleRow, flow_speed), 1).data(), "m/s", comm, status);
-    h5::write_rows(g, "granular_temperature", rows, {}, column<double>(p, offsetof(ParticleRow, granular_temperature), 1).data(),
-                   "m^2/s^2", comm, status);
-    h5::write_rows(g, "bridges", rows, {}, column<std::int64_t>(p, offsetof(ParticleRow, bridges), 1).data(), "", comm, status);
-    std::vector<std::int64_t> vertex(p.size());
-    for (std::size_t k = 0; k < p.size(); ++k) vertex[k] = static_cast<std::int64_t>(rows.offset + k);
-    h5::write_rows(g, "vertex", rows, {}, vertex.data(), "", comm, status);
-}
-
-/// /particles from this rank's block of the id order. Collective.
-void write_particles(hid_t root, const std::vector<ParticleRow>& p, const RowBlock& rows, bool with_species, MPI_Comm comm,
-                     h5::H5Status& status)
-{
+    const RowBlock& rows = order.block();
+    const std::size_t owned = particles.num_owned();
     h5::Handle g = h5::create_group(root, "particles", status);
-    const ParticleStore sorted = unpacked_store<in_snapshot>(p);
-    sorted.for_each_field(in_snapshot, [&](const FieldInfo& f, const auto& values) {
+    particles.for_each_field(in_snapshot, [&](const FieldInfo& f, const auto& column) {
         if ((f.policies & with_species_only) != 0 && !with_species) return;
-        write_stored_field(g.get(), f, values, rows, comm, status);
+        using T = typename std::decay_t<decltype(column)>::value_type;
+        if constexpr (std::is_same_v<T, GlobalId>) {
+            const std::vector<GlobalId> sorted = ordered_values(order, column, owned);
+            const std::vector<std::int64_t> ids(sorted.begin(), sorted.end());
+            h5::write_rows(g.get(), f.name, rows, row_shape(column), ids.data(), f.unit, comm, status);
+        } else if constexpr (is_plain_field<T>) {
+            h5::write_rows(g.get(), f.name, rows, row_shape(column), ordered_values(order, column, owned).data(), f.unit, comm,
+                           status);
+        }  // no other type is in_snapshot (checked above)
     });
-    write_derived(g.get(), p, rows, comm, status);
+    std::vector<double> speed(owned);
+    for (std::size_t i = 0; i < owned; ++i) speed[i] = d.flow_velocity[i].norm();
+    h5::write_rows(g.get(), "liquid", rows, {}, order.apply(d.liquid).data(), "m^3", comm, status);
+    h5::write_rows(g.get(), "flow_velocity", rows, {3}, ordered_values(order, d.flow_velocity, owned).data(), "m/s", comm, status);
+    h5::write_rows(g.get(), "flow_speed", rows, {}, order.apply(speed).data(), "m/s", comm, status);
+    h5::write_rows(g.get(), "granular_temperature", rows, {}, order.apply(d.granular_temperature).data(), "m^2/s^2", comm,
+                   status);
+    h5::write_rows(g.get(), "bridges", rows, {}, order.apply(d.bridges).data(), "", comm, status);
+    std::vector<std::int64_t> vertex(rows.count);
+    for (std::size_t k = 0; k < vertex.size(); ++k) vertex[k] = static_cast<std::int64_t>(rows.offset + k);
+    h5::write_rows(g.get(), "vertex", rows, {}, vertex.data(), "", comm, status);
 }
 
-/// /contacts from this rank's block of the key order. Collective.
-void write_contacts(hid_t root, const std::vector<SnapshotContact>& c, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
+/// A member of every contact, in the contacts' order. Collective.
+template <class Member>
+std::vector<double> contact_column(const KeyOrder& order, const std::vector<SnapshotContact>& c, Member member)
 {
+    std::vector<double> local(c.size());
+    for (std::size_t k = 0; k < c.size(); ++k) local[k] = c[k].*member;
+    return order.apply(local);
+}
+
+/// /contacts in the key order of `order`. Collective.
+void write_contacts(hid_t root, const std::vector<SnapshotContact>& c, const KeyOrder& order, MPI_Comm comm, h5::H5Status& status)
+{
+    const RowBlock& rows = order.block();
     h5::Handle g = h5::create_group(root, "contacts", status);
     std::vector<std::int64_t> ids(2 * c.size());
     for (std::size_t k = 0; k < c.size(); ++k) {
         ids[2 * k] = static_cast<std::int64_t>(c[k].first);
         ids[2 * k + 1] = static_cast<std::int64_t>(c[k].second);
     }
-    h5::write_rows(g.get(), "ids", rows, {2}, ids.data(), "", comm, status);
-    h5::write_rows(g.get(), "overlap", rows, {}, column<double>(c, offsetof(SnapshotContact, overlap), 1).data(), "m", comm, status);
-    h5::write_rows(g.get(), "normal_force", rows, {}, column<double>(c, offsetof(SnapshotContact, normal_force), 1).data(), "N",
+    h5::write_rows(g.get(), "ids", rows, {2}, order.apply(ids, 2).data(), "", comm, status);
+    h5::write_rows(g.get(), "overlap", rows, {}, contact_column(order, c, &SnapshotContact::overlap).data(), "m", comm, status);
+    h5::write_rows(g.get(), "normal_force", rows, {}, contact_column(order, c, &SnapshotContact::normal_force).data(), "N", comm,
+                   status);
+    h5::write_rows(g.get(), "bridge_volume", rows, {}, contact_column(order, c, &SnapshotContact::bridge_volume).data(), "m^3",
                    comm, status);
-    h5::write_rows(g.get(), "bridge_volume", rows, {}, column<double>(c, offsetof(SnapshotContact, bridge_volume), 1).data(),
-                   "m^3", comm, status);
 }
 
 /// /walls, written by rank 0 (the other ranks take part with no rows). Collective.
@@ -182,14 +144,21 @@ SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& part
                               const std::vector<SnapshotContact>& contacts, const SnapshotInfo& info, MPI_Comm comm)
 {
     // 1. global id order: rank r holds a contiguous piece (snapshot_order.hpp)
-    RowBlock prow, crow;
-    const std::vector<ParticleRow> rows = particle_rows(particles, derived);
-    const auto p = order_by_key(rows, [](const ParticleRow& r) { return OrderKey{r.id, 0}; }, prow, comm);
-    const auto c = order_by_key(contacts, [](const SnapshotContact& r) { return OrderKey{r.first, r.second}; }, crow, comm);
+    check_derived(particles, derived);
+    std::vector<OrderKey> keys(particles.num_owned());
+    for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = {particles.gid[i], 0};
+    const KeyOrder p(keys, comm);
+    keys.resize(contacts.size());
+    for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {contacts[k].first, contacts[k].second};
+    const KeyOrder c(keys, comm);
+    std::vector<OrderKey>().swap(keys);
+    const RowBlock& prow = p.block();
+    const RowBlock& crow = c.block();
 
     // 2. one file, every rank writes its rows of every dataset with one collective call
     h5::H5Status status;
-    const std::uint64_t size_bound = prow.total * (sizeof(ParticleRow) + 2 * sizeof(std::int64_t)) +
+    const std::uint64_t size_bound = prow.total * (sizeof(std::uint64_t) + ParticleStore::bytes_per_particle(in_snapshot) +
+                                                   7 * sizeof(double) + 3 * sizeof(std::int64_t)) +
                                      crow.total * (sizeof(SnapshotContact) + 2 * sizeof(std::int64_t)) +
                                      info.case_text.size() + info.walls.vertices.size() * sizeof(Vec3) +
                                      info.walls.triangles.size() * 4 * sizeof(std::int64_t) + k_hdf5_metadata_allowance;
@@ -197,8 +166,8 @@ SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& part
     status.agree(comm, "snapshot '" + path + "'");  // e.g. an unwritable directory: every rank stops here
 
     write_root_attributes(file.get(), info, prow, crow, comm, status);
-    write_particles(file.get(), p, prow, info.with_species, comm, status);
-    write_contacts(file.get(), c, crow, comm, status);
+    write_particles(file.get(), particles, derived, p, info.with_species, comm, status);
+    write_contacts(file.get(), contacts, c, comm, status);
     if (!info.walls.triangles.empty()) write_walls(file.get(), info.walls, comm, status);
     status.check(file.close(), "closing the file");
     status.agree(comm, "snapshot '" + path + "'");
