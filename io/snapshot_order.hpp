@@ -85,17 +85,4 @@ private:
     h5::RowBlock block_;
 };
 
-/// Redistributes `records` over the ranks of comm and sorts them by key(record): on return this
-/// rank holds rows [block.offset, block.offset + block.count) of the global order (equal keys: as
-/// KeyOrder orders them). Collective.
-template <class Record, class KeyFn>
-std::vector<Record> order_by_key(const std::vector<Record>& records, KeyFn key, h5::RowBlock& block, MPI_Comm comm)
-{
-    std::vector<OrderKey> keys(records.size());
-    for (std::size_t k = 0; k < records.size(); ++k) keys[k] = key(records[k]);
-    const KeyOrder order(keys, comm);
-    block = order.block();
-    return order.apply(records);
-}
-
 }  // namespace wetdem::io

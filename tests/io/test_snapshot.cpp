@@ -250,8 +250,11 @@ TEST_CASE("Ordering by key gives each rank a contiguous piece of the global orde
     mine.push_back({~0ULL - static_cast<std::uint64_t>(rank), 0, rank});
     const long n_total = parallel::allreduce(static_cast<long>(mine.size()), parallel::Op::Sum, comm);
 
-    io::h5::RowBlock block;
-    const auto sorted = io::order_by_key(mine, [](const Rec& r) { return io::OrderKey{r.major, r.minor}; }, block, comm);
+    std::vector<io::OrderKey> keys;
+    for (const Rec& r : mine) keys.push_back({r.major, r.minor});
+    const io::KeyOrder order(keys, comm);
+    const io::h5::RowBlock block = order.block();
+    const std::vector<Rec> sorted = order.apply(mine);
     CHECK(block.count == sorted.size());
     CHECK(static_cast<long>(block.total) == n_total);
 
