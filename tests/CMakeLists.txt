@@ -588,6 +588,12 @@ add_test(NAME validation_report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../validation/tests/test_report.py
                  --out ${CMAKE_BINARY_DIR}/validation_report)
 set_tests_properties(validation_report PROPERTIES TIMEOUT 1500 PASS_REGULAR_EXPRESSION "test_report.py: OK")
+# validation/campaign's queue: an entry's own end_time extends a finished run (resumable from its
+# local checkpoint, listed to the new end); an earlier end_time and a run listed twice are refused.
+add_test(NAME validation_campaign_config
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../validation/tests/test_campaign_config.py
+                 --out ${CMAKE_BINARY_DIR}/validation_campaign_config)
+set_tests_properties(validation_campaign_config PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "test_campaign_config.py: OK")
 # ==============================================================================================
 # END issue #12
 # ==============================================================================================
