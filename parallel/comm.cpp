@@ -1,5 +1,6 @@
 #include "parallel/comm.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace wetdem::parallel {
@@ -35,7 +36,8 @@ void broadcast(std::string& text, int root, MPI_Comm comm)
     text.assign(chars.begin(), chars.end());
 }
 
-std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector<std::byte>>& send, MPI_Comm comm)
+std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector<std::byte>>& send, MPI_Comm comm,
+                                                   std::size_t max_message)
 {
     const int n = size(comm);
     std::vector<long long> send_count(n), recv_count(n);
@@ -46,19 +48,23 @@ std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector
     std::vector<MPI_Request> requests;
     requests.reserve(2 * static_cast<std::size_t>(n));
     constexpr int tag = 7001;
+    // each buffer in pieces of at most max_message bytes, posted in order on both sides
+    const auto for_each_piece = [max_message](long long count, auto post) {
+        for (long long at = 0; at < count; at += static_cast<long long>(max_message))
+            post(at, static_cast<int>(std::min<long long>(static_cast<long long>(max_message), count - at)));
+    };
     for (int r = 0; r < n; ++r) {
         recv[r].resize(static_cast<std::size_t>(recv_count[r]));
-        if (recv_count[r] == 0) continue;
-        requests.emplace_back();
-        check_mpi(MPI_Irecv(recv[r].data(), static_cast<int>(recv_count[r]), MPI_BYTE, r, tag, comm, &requests.back()),
-                  "MPI_Irecv");
+        for_each_piece(recv_count[r], [&](long long at, int piece) {
+            requests.emplace_back();
+            check_mpi(MPI_Irecv(recv[r].data() + at, piece, MPI_BYTE, r, tag, comm, &requests.back()), "MPI_Irecv");
+        });
     }
-    for (int r = 0; r < n; ++r) {
-        if (send_count[r] == 0) continue;
-        requests.emplace_back();
-        check_mpi(MPI_Isend(send[r].data(), static_cast<int>(send_count[r]), MPI_BYTE, r, tag, comm, &requests.back()),
-                  "MPI_Isend");
-    }
+    for (int r = 0; r < n; ++r)
+        for_each_piece(send_count[r], [&](long long at, int piece) {
+            requests.emplace_back();
+            check_mpi(MPI_Isend(send[r].data() + at, piece, MPI_BYTE, r, tag, comm, &requests.back()), "MPI_Isend");
+        });
     check_mpi(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
     return recv;
 }

@@ -61,10 +61,16 @@ void broadcast(std::vector<T>& values, int root, MPI_Comm comm)
 
 void broadcast(std::string& text, int root, MPI_Comm comm);
 
-/// Sparse all-to-all of byte buffers: send[r] goes to rank r; returns recv[r] from rank r.
-/// \pre send.size() == size(comm). Collective.
+/// Largest message exchange_bytes posts: MPI counts are ints, so a buffer of 2 GiB or more (one
+/// field of a checkpoint at ~10^8 particles per rank) goes as several messages of at most this.
+inline constexpr std::size_t k_max_message_bytes = std::size_t{1} << 30;
+
+/// Sparse all-to-all of byte buffers: send[r] goes to rank r; returns recv[r] from rank r. A
+/// buffer longer than max_message goes as consecutive messages (MPI keeps their order).
+/// \pre send.size() == size(comm), max_message > 0. Collective.
 [[nodiscard]] std::vector<std::vector<std::byte>> exchange_bytes(const std::vector<std::vector<std::byte>>& send,
-                                                                 MPI_Comm comm);
+                                                                 MPI_Comm comm,
+                                                                 std::size_t max_message = k_max_message_bytes);
 
 /// Gathers every rank's bytes on root, in rank order (empty elsewhere). Collective.
 [[nodiscard]] std::vector<std::byte> gather_bytes(const std::vector<std::byte>& mine, int root, MPI_Comm comm);
