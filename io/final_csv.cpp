@@ -1,14 +1,15 @@
+// final.csv: the owned particles of every rank in id order (io/snapshot_order.hpp's KeyOrder
+// puts the r-th piece of that order on rank r), written by the ranks in turn into one file.
 #include "io/final_csv.hpp"
 
 #include "io/root_status.hpp"
+#include "io/snapshot_order.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cinttypes>
-#include <climits>
 #include <cstdio>
 #include <cstring>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -24,34 +25,52 @@ int doubles_per_particle(bool with_species)
     return static_cast<int>(std::count(header.begin(), header.end(), ','));
 }
 
-std::string write_sorted(const std::string& path, const std::vector<std::uint64_t>& gids,
-                         const std::vector<double>& values, bool with_species)
+/// Appends rows [0, ids.size()) to f: id, then `per_row` values of row k at values[k * per_row].
+/// \return whether every write succeeded
+bool append_rows(std::FILE* f, const std::vector<std::uint64_t>& ids, const std::vector<double>& values, int per_row)
 {
-    const int k_doubles_per_particle = doubles_per_particle(with_species);
-    std::vector<std::size_t> order(gids.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gids[a] < gids[b]; });
-
-    const std::string tmp = path + ".tmp";
-    std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
-    bool ok = std::fprintf(f, "%s\n", final_csv_header(with_species).c_str()) > 0;
-    for (const std::size_t p : order) {
-        if (!ok) break;
-        ok = std::fprintf(f, "%" PRIu64, gids[p]) > 0;
-        const double* d = &values[p * static_cast<std::size_t>(k_doubles_per_particle)];
-        for (int k = 0; k < k_doubles_per_particle && ok; ++k) ok = std::fprintf(f, ",%.17g", d[k]) > 0;
+    bool ok = true;
+    for (std::size_t k = 0; k < ids.size() && ok; ++k) {
+        ok = std::fprintf(f, "%" PRIu64, ids[k]) > 0;
+        const double* d = &values[k * static_cast<std::size_t>(per_row)];
+        for (int c = 0; c < per_row && ok; ++c) ok = std::fprintf(f, ",%.17g", d[c]) > 0;
         ok = ok && std::fputc('\n', f) != EOF;
     }
+    return ok;
+}
+
+/// This rank's turn: open `tmp` (rank 0 creates it and writes the header, the others append),
+/// write its rows, close. \return "" or the error
+std::string write_turn(const std::string& tmp, bool first, const std::string& header, const std::vector<std::uint64_t>& ids,
+                       const std::vector<double>& values, int per_row)
+{
+    std::FILE* f = std::fopen(tmp.c_str(), first ? "w" : "a");
+    if (f == nullptr) return "cannot write '" + tmp + "': " + std::strerror(errno);
+    bool ok = !first || std::fprintf(f, "%s\n", header.c_str()) > 0;
+    ok = ok && append_rows(f, ids, values, per_row);
     const int write_errno = ok ? 0 : errno;
     const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) {
-        const int e = ok ? errno : write_errno;
-        std::remove(tmp.c_str());
-        return "error writing '" + tmp + "': " + std::strerror(e);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
-    return "";
+    if (ok && closed) return "";
+    return "error writing '" + tmp + "': " + std::strerror(ok ? errno : write_errno);
+}
+
+/// The first non-empty error of any rank (in rank order), on every rank. Collective.
+std::string first_error(const std::string& mine, MPI_Comm comm)
+{
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    const int failed = mine.empty() ? size : rank;
+    int first = size;
+    MPI_Allreduce(&failed, &first, 1, MPI_INT, MPI_MIN, comm);
+    if (first == size) return "";
+    std::vector<char> text(mine.begin(), mine.end());
+    int n = static_cast<int>(text.size());
+    MPI_Bcast(&n, 1, MPI_INT, first, comm);
+    text.resize(static_cast<std::size_t>(n));
+    MPI_Bcast(text.data(), n, MPI_CHAR, first, comm);
+    return std::string(text.begin(), text.end());
 }
 
 }  // namespace
@@ -69,60 +88,61 @@ std::string final_csv_header(bool with_species)
 void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
                      const std::string& path, bool with_species)
 {
-    const int k_doubles_per_particle = doubles_per_particle(with_species);
+    const int per_row = doubles_per_particle(with_species);
     int rank = 0;
     int size = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &size);
-
-    // 1. pack the owned particles
     const std::size_t n = store.num_owned();
     if (!liquid.empty() && liquid.size() != n) throw std::invalid_argument("write_final_csv: one liquid value per owned particle");
-    std::vector<std::uint64_t> gids(store.gid.begin(), store.gid.begin() + static_cast<std::ptrdiff_t>(n));
-    std::vector<double> values;
-    values.reserve(n * static_cast<std::size_t>(k_doubles_per_particle));
-    for (std::size_t i = 0; i < n; ++i) {
-        store.for_each_field(0, [&values, i, with_species](const FieldInfo& f, const auto& column) {
-            using T = typename std::decay_t<decltype(column)>::value_type;
-            if (*f.csv == '\0' || ((f.policies & with_species_only) != 0 && !with_species)) return;
-            if constexpr (std::is_same_v<T, Vec3>) values.insert(values.end(), column[i].data(), column[i].data() + 3);
-            else if constexpr (std::is_same_v<T, double>) values.push_back(column[i]);
-            else if constexpr (std::is_same_v<T, std::uint8_t>) values.push_back(static_cast<double>(column[i]));
-        });
-        values.push_back(liquid.empty() ? store.film[i] : liquid[i]);
-    }
 
-    // 2. every rank checks that the gathered doubles fit MPI's int counts
-    long long local = static_cast<long long>(n);
-    long long total = 0;
-    MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
-    if (total * k_doubles_per_particle > INT_MAX)
-        throw OutputError("write_final_csv: " + std::to_string(total) + " particles are too many for one gather");
-
-    // 3. counts, then ids and values to rank 0
-    const int my_count = static_cast<int>(n);
-    std::vector<int> counts(rank == 0 ? size : 0);
-    MPI_Gather(&my_count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    std::vector<int> displs(counts.size(), 0);
-    std::vector<int> value_counts(counts.size(), 0);
-    std::vector<int> value_displs(counts.size(), 0);
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-        value_counts[r] = counts[r] * k_doubles_per_particle;
-        if (r > 0) {
-            displs[r] = displs[r - 1] + counts[r - 1];
-            value_displs[r] = value_displs[r - 1] + value_counts[r - 1];
+    // 1. the id order over the ranks (io/snapshot_order.hpp): rank r holds the r-th piece of it;
+    //    the columns move one at a time, then interleave into this rank's rows
+    std::vector<OrderKey> keys(n);
+    for (std::size_t i = 0; i < n; ++i) keys[i] = {store.gid[i], 0};
+    const KeyOrder order(keys, comm);
+    std::vector<OrderKey>().swap(keys);
+    const std::size_t rows = order.block().count;
+    const std::vector<std::uint64_t> ids = order.apply(store.gid.data(), n, 1);
+    std::vector<double> values(rows * static_cast<std::size_t>(per_row));
+    int at = 0;  // the column of the row being filled
+    const auto add_column = [&](const std::vector<double>& sorted, int width) {
+        for (std::size_t k = 0; k < rows; ++k)
+            for (int c = 0; c < width; ++c)
+                values[k * static_cast<std::size_t>(per_row) + static_cast<std::size_t>(at + c)] =
+                    sorted[k * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)];
+        at += width;
+    };
+    store.for_each_field(0, [&](const FieldInfo& f, const auto& column) {
+        using T = typename std::decay_t<decltype(column)>::value_type;
+        if (*f.csv == '\0' || ((f.policies & with_species_only) != 0 && !with_species)) return;
+        if constexpr (std::is_same_v<T, Vec3>) {
+            std::vector<double> local(3 * n);
+            for (std::size_t i = 0; i < n; ++i)
+                for (int c = 0; c < 3; ++c) local[3 * i + static_cast<std::size_t>(c)] = column[i][c];
+            add_column(order.apply(local, 3), 3);
+        } else if constexpr (std::is_same_v<T, double>) {
+            add_column(order.apply(column.data(), n, 1), 1);
+        } else if constexpr (std::is_same_v<T, std::uint8_t>) {
+            add_column(order.apply(std::vector<double>(column.begin(), column.begin() + static_cast<std::ptrdiff_t>(n))), 1);
         }
-    }
-    const std::size_t all = rank == 0 ? static_cast<std::size_t>(total) : 0;
-    std::vector<std::uint64_t> all_gids(all);
-    std::vector<double> all_values(all * static_cast<std::size_t>(k_doubles_per_particle));
-    MPI_Gatherv(gids.data(), my_count, MPI_UINT64_T, all_gids.data(), counts.data(), displs.data(), MPI_UINT64_T, 0, comm);
-    MPI_Gatherv(values.data(), my_count * k_doubles_per_particle, MPI_DOUBLE, all_values.data(), value_counts.data(),
-                value_displs.data(), MPI_DOUBLE, 0, comm);
+    });
+    add_column(order.apply(liquid.empty() ? store.film.data() : liquid.data(), n, 1), 1);
 
-    // 4. rank 0 writes; the outcome reaches every rank
-    const std::string error = rank == 0 ? write_sorted(path, all_gids, all_values, with_species) : std::string();
-    broadcast_root_error(comm, error);
+    // 2. the ranks write their pieces in turn into one file (rank 0 first, with the header); a
+    //    rank that finds an earlier one failed writes nothing; then rank 0 gives it its name
+    const std::string tmp = path + ".tmp";
+    int earlier_ok = 1;
+    if (rank > 0) MPI_Recv(&earlier_ok, 1, MPI_INT, rank - 1, 7101, comm, MPI_STATUS_IGNORE);
+    std::string error;
+    if (earlier_ok) error = write_turn(tmp, rank == 0, final_csv_header(with_species), ids, values, per_row);
+    const int ok = earlier_ok && error.empty() ? 1 : 0;
+    if (rank + 1 < size) MPI_Send(&ok, 1, MPI_INT, rank + 1, 7101, comm);
+    error = first_error(error, comm);
+    if (error.empty() && rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0)
+        error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    if (!error.empty() && rank == 0) std::remove(tmp.c_str());
+    broadcast_root_error(comm, error);  // every rank has the writers' error; rank 0 adds the rename's
 }
 
 }  // namespace wetdem::io

@@ -18,14 +18,17 @@ namespace wetdem::io {
 /// `species` (the particle's species index) only with_species (a case with [[species]] tables).
 [[nodiscard]] std::string final_csv_header(bool with_species = false);
 
-/// Gathers the owned particles of every rank to rank 0, which writes them sorted by id, every value
-/// with 17 significant digits (so that reading the file back gives the same doubles, bit for bit).
+/// Writes the owned particles of every rank sorted by id, every value with 17 significant digits
+/// (so that reading the file back gives the same doubles, bit for bit). Nothing is gathered on one
+/// rank: each rank gets its piece of the id order (io/snapshot_order.hpp) and the ranks append
+/// their pieces in rank order, so a rank holds O(N / P) rows and there is no limit on N.
 /// `liquid` holds the `liquid` column of each owned particle, in store order (empty: the films,
 /// as in a dry run, where both are 0).
 /// The file is written as `path`.tmp and renamed, so a partly written file never has the final name.
 /// \pre collective over comm; ghosts, if any, are ignored.
 /// \post on return (on every rank) the complete file exists under `path`.
-/// \throws OutputError on every rank when rank 0 cannot write the file.
+/// \throws OutputError on every rank when a rank cannot write its piece (the first such error in
+/// rank order) or the file cannot be renamed.
 void write_final_csv(const ParticleStore& store, const std::vector<double>& liquid, MPI_Comm comm,
                      const std::string& path, bool with_species = false);
 
