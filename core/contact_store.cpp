@@ -15,7 +15,11 @@ PairKey key_of(std::size_t p, const ParticleStore& store, const NeighborList& li
 
 void ContactStore::save_engaged(const ParticleStore& store, const NeighborList& list)
 {
-    saved_.clear(list.num_pairs());
+    // the table is sized for the engaged contacts (≈ 40 % of the listed pairs in a dense bed),
+    // not for every listed pair; migration's adoptions grow it if need be
+    std::size_t engaged = 0;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) engaged += histories_[p].engaged() ? 1 : 0;
+    saved_.clear(engaged);
     keys_.resize(list.num_pairs());
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         keys_[p] = key_of(p, store, list);
@@ -64,6 +68,9 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
     saved_.for_each([&](const PairKey& key, const ContactHistory& h) {
         saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
     });
+    // the hand-over is done: its table and keys are not needed before the next save_engaged()
+    saved_.release();
+    std::vector<PairKey>().swap(keys_);
     return saved_bridges - listed_bridges;
 }
 

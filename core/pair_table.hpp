@@ -34,6 +34,14 @@ public:
         size_ = 0;
     }
     [[nodiscard]] std::size_t size() const noexcept { return size_; }
+    /// Removes every entry and gives the memory back (the next assign() or clear() allocates again).
+    void release()
+    {
+        std::vector<PairKey>().swap(keys_);
+        std::vector<Value>().swap(values_);
+        std::vector<std::uint8_t>().swap(used_);
+        size_ = 0;
+    }
 
     /// Adds the entry, or replaces the value of an existing key.
     void assign(const PairKey& key, const Value& value)
