@@ -97,9 +97,12 @@ kill-rank)
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.1
     done
-    # then, for the hardest case, the moment a checkpoint is being written (a *.tmp is there)
+    # then, for the hardest case, the moment a checkpoint is being written (a *.tmp is there);
+    # a checkpoint can be written faster than this loop looks, so it stops looking once the run
+    # has 100 steps left, and the kill lands mid-run all the same
     for _ in $(seq 1 2000); do
         compgen -G "$out/run/*.tmp" >/dev/null && break
+        [ -f "$out/run/$(checkpoint_of $((steps - 100)))" ] && break
         sleep 0.005
     done
     ranks=$(pgrep -P "$pid")
