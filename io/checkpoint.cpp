@@ -62,7 +62,6 @@ PlainHistory plain(const ContactHistory& h)
     return p;
 }
 
-
 /// The history members of `n_per_row` histories per row, as the datasets store them.
 struct HistoryColumns {
     std::vector<double> tangential, rolling, share_first, share_second;
@@ -456,10 +455,8 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const auto walls = static_cast<std::size_t>(state.walls);
     const ParticleStore& particles = state.live_particles ? *state.live_particles : state.particles;
     const std::size_t owned = particles.num_owned();
-    std::vector<OrderKey> keys(owned);
-    for (std::size_t i = 0; i < owned; ++i) keys[i] = {particles.gid[i], 0};
-    const KeyOrder p(keys, comm);
-    keys.resize(state.contacts.size());
+    const KeyOrder p = id_order(particles, comm);
+    std::vector<OrderKey> keys(state.contacts.size());
     for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {state.contacts[k].first, state.contacts[k].second};
     const KeyOrder c(keys, comm);
     std::optional<KeyOrder> mc;  // only with meshes (the same on every rank): no collective otherwise

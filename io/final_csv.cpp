@@ -2,8 +2,8 @@
 // puts the r-th piece of that order on rank r), written by the ranks in turn into one file.
 #include "io/final_csv.hpp"
 
+#include "io/particle_columns.hpp"
 #include "io/root_status.hpp"
-#include "io/snapshot_order.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -54,25 +54,6 @@ std::string write_turn(const std::string& tmp, bool first, const std::string& he
     return "error writing '" + tmp + "': " + std::strerror(ok ? errno : write_errno);
 }
 
-/// The first non-empty error of any rank (in rank order), on every rank. Collective.
-std::string first_error(const std::string& mine, MPI_Comm comm)
-{
-    int size = 1;
-    MPI_Comm_size(comm, &size);
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
-    const int failed = mine.empty() ? size : rank;
-    int first = size;
-    MPI_Allreduce(&failed, &first, 1, MPI_INT, MPI_MIN, comm);
-    if (first == size) return "";
-    std::vector<char> text(mine.begin(), mine.end());
-    int n = static_cast<int>(text.size());
-    MPI_Bcast(&n, 1, MPI_INT, first, comm);
-    text.resize(static_cast<std::size_t>(n));
-    MPI_Bcast(text.data(), n, MPI_CHAR, first, comm);
-    return std::string(text.begin(), text.end());
-}
-
 }  // namespace
 
 std::string final_csv_header(bool with_species)
@@ -98,12 +79,9 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
 
     // 1. the id order over the ranks (io/snapshot_order.hpp): rank r holds the r-th piece of it;
     //    the columns move one at a time, then interleave into this rank's rows
-    std::vector<OrderKey> keys(n);
-    for (std::size_t i = 0; i < n; ++i) keys[i] = {store.gid[i], 0};
-    const KeyOrder order(keys, comm);
-    std::vector<OrderKey>().swap(keys);
+    const KeyOrder order = id_order(store, comm);
     const std::size_t rows = order.block().count;
-    const std::vector<std::uint64_t> ids = order.apply(store.gid.data(), n, 1);
+    const std::vector<std::uint64_t> ids = ordered_values(order, store.gid, n);
     std::vector<double> values(rows * static_cast<std::size_t>(per_row));
     int at = 0;  // the column of the row being filled
     const auto add_column = [&](const std::vector<double>& sorted, int width) {
@@ -117,12 +95,9 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
         using T = typename std::decay_t<decltype(column)>::value_type;
         if (*f.csv == '\0' || ((f.policies & with_species_only) != 0 && !with_species)) return;
         if constexpr (std::is_same_v<T, Vec3>) {
-            std::vector<double> local(3 * n);
-            for (std::size_t i = 0; i < n; ++i)
-                for (int c = 0; c < 3; ++c) local[3 * i + static_cast<std::size_t>(c)] = column[i][c];
-            add_column(order.apply(local, 3), 3);
+            add_column(ordered_values(order, column, n), 3);
         } else if constexpr (std::is_same_v<T, double>) {
-            add_column(order.apply(column.data(), n, 1), 1);
+            add_column(ordered_values(order, column, n), 1);
         } else if constexpr (std::is_same_v<T, std::uint8_t>) {
             add_column(order.apply(std::vector<double>(column.begin(), column.begin() + static_cast<std::ptrdiff_t>(n))), 1);
         }
@@ -138,7 +113,7 @@ void write_final_csv(const ParticleStore& store, const std::vector<double>& liqu
     if (earlier_ok) error = write_turn(tmp, rank == 0, final_csv_header(with_species), ids, values, per_row);
     const int ok = earlier_ok && error.empty() ? 1 : 0;
     if (rank + 1 < size) MPI_Send(&ok, 1, MPI_INT, rank + 1, 7101, comm);
-    error = first_error(error, comm);
+    error = lowest_rank_error(comm, error);
     if (error.empty() && rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0)
         error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
     if (!error.empty() && rank == 0) std::remove(tmp.c_str());

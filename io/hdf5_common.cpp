@@ -4,6 +4,7 @@
 #include "io/hdf5_common.hpp"
 
 #include "io/disk_room.hpp"
+#include "io/root_status.hpp"
 #include "core/build_info.hpp"
 
 #include "core/keyed_random.hpp"
@@ -172,12 +173,8 @@ bool H5Status::any_failed(MPI_Comm comm, std::string& message) const
         message = error_;
         return !ok();
     }
-    const int me = parallel::rank(comm), n = parallel::size(comm);
-    const int lowest = parallel::allreduce(ok() ? n : me, parallel::Op::Min, comm);
-    if (lowest == n) return false;
-    message = me == lowest ? error_ : std::string();
-    parallel::broadcast(message, lowest, comm);
-    return true;
+    message = lowest_rank_error(comm, error_);
+    return !message.empty();
 }
 
 void H5Status::agree(MPI_Comm comm, const std::string& context) const

@@ -27,6 +27,14 @@ inline std::vector<hsize_t> row_shape(const std::vector<double>&) { return {}; }
 inline std::vector<hsize_t> row_shape(const std::vector<std::uint8_t>&) { return {}; }
 inline std::vector<hsize_t> row_shape(const std::vector<Vec3>&) { return {3}; }
 
+/// The id order of the owned particles of `s` (key (gid, 0) each, in slot order). Collective.
+[[nodiscard]] inline KeyOrder id_order(const ParticleStore& s, MPI_Comm comm)
+{
+    std::vector<OrderKey> keys(s.num_owned());
+    for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = {s.gid[i], 0};
+    return KeyOrder(keys, comm);
+}
+
 /// The first `owned` values of a plain column (a store field, ghosts after them) in the id order
 /// of `order`, as a dataset holds them (a vector as 3 doubles). Collective.
 template <class T>

@@ -1,5 +1,7 @@
 #include "io/root_status.hpp"
 
+#include "parallel/comm.hpp"
+
 #include <vector>
 
 namespace wetdem::io {
@@ -16,6 +18,16 @@ void broadcast_root_error(MPI_Comm comm, const std::string& root_error)
     text.resize(static_cast<std::size_t>(length));
     MPI_Bcast(text.data(), length, MPI_CHAR, 0, comm);
     throw OutputError(std::string(text.begin(), text.end()));
+}
+
+std::string lowest_rank_error(MPI_Comm comm, const std::string& mine)
+{
+    const int me = parallel::rank(comm), n = parallel::size(comm);
+    const int lowest = parallel::allreduce(mine.empty() ? n : me, parallel::Op::Min, comm);
+    if (lowest == n) return "";
+    std::string message = me == lowest ? mine : std::string();
+    parallel::broadcast(message, lowest, comm);
+    return message;
 }
 
 }  // namespace wetdem::io

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
@@ -145,10 +144,8 @@ SnapshotCounts write_snapshot(const std::string& path, const ParticleStore& part
 {
     // 1. global id order: rank r holds a contiguous piece (snapshot_order.hpp)
     check_derived(particles, derived);
-    std::vector<OrderKey> keys(particles.num_owned());
-    for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = {particles.gid[i], 0};
-    const KeyOrder p(keys, comm);
-    keys.resize(contacts.size());
+    const KeyOrder p = id_order(particles, comm);
+    std::vector<OrderKey> keys(contacts.size());
     for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {contacts[k].first, contacts[k].second};
     const KeyOrder c(keys, comm);
     std::vector<OrderKey>().swap(keys);
