@@ -64,14 +64,10 @@ def run_row(r):
 
 def cross_code(c):
     rows = []
-    pairs = [("wetdem − LAMMPS, 5 RPM", R.dry_key(5), "peers/lammps_rpm=5"),
-             ("wetdem − LAMMPS, 25 RPM", R.dry_key(25), "peers/lammps_rpm=25"),
-             ("wetdem − LAMMPS, 45 RPM", R.dry_key(45), "peers/lammps_rpm=45"),
-             ("wetdem − LIGGGHTS, 25 RPM", R.dry_key(25), "peers/liggghts_rpm=25"),
-             ("wetdem constant_torque − LIGGGHTS, 25 RPM (like for like)",
-              "dry_rolling/particle.rolling_model=constant_torque", "peers/liggghts_rpm=25"),
-             ("constant_torque − epsd2 (wetdem), 25 RPM", "dry_rolling/particle.rolling_model=constant_torque",
-              R.dry_key(25))]
+    pairs = [("wetdem − LAMMPS, %d RPM" % rpm, R.dry_key(rpm), R.peer_key("lammps", rpm)) for rpm in (5, 25, 45)]
+    pairs += [("wetdem − LIGGGHTS, 25 RPM", R.dry_key(25), R.peer_key("liggghts", 25)),
+              ("wetdem constant_torque − LIGGGHTS, 25 RPM (like for like)", R.ROLLING_DRUM, R.peer_key("liggghts", 25)),
+              ("constant_torque − epsd2 (wetdem), 25 RPM", R.ROLLING_DRUM, R.dry_key(25))]
     for label, a_key, b_key in pairs:
         missing = c.missing([a_key, b_key])
         if missing:

@@ -9,23 +9,19 @@ import numpy as np
 from . import runs as R
 from . import stats
 from .claims import RPMS
+from .document import f, pm
 
 BEGIN = "<!-- validation headline: begin (written by validation/report; do not edit) -->"
 END = "<!-- validation headline: end -->"
-MESH_DRUM, ROLLING = R.MESH_DRUM, "dry_rolling/particle.rolling_model=constant_torque"
-LIGGGHTS = "peers/liggghts_rpm=25"
-
-
-def _f(x, nd):
-    return "%.*f" % (nd, x)
+LIGGGHTS = R.peer_key("liggghts", 25)
 
 
 def _angle(m):
-    return "%s ± %s°" % (_f(m.mean, 2), _f(m.se, 2)) if np.isfinite(m.mean) else "n/a"
+    return pm(m, 2) + "°" if np.isfinite(m.mean) else "n/a"
 
 
 def _signed(d, se):
-    return "%s ± %s°" % ("%+.2f" % d, _f(se, 2))
+    return "%+.2f ± %s°" % (d, f(se, 2))
 
 
 def _verdict(d, se):
@@ -57,28 +53,24 @@ def wet_rows(c):
     bridges = w.bridges
     rows = [["wet (β = 0.6, C_D = 0.5, Bo = 0.684) at 25 RPM",
              "%s, %s ± %s bridges, liquid drift %.1e" % (_angle(w.window.angle), "{:,.0f}".format(bridges.mean)
-                                                          .replace(",", " "), _f(bridges.se, 0), w.drift)]]
+                                                          .replace(",", " "), f(bridges.se, 0), w.drift)]]
     diff = c.angle_difference(R.REFERENCE_WET, R.dry_key(25))
     rows.append(["wet − dry at 25 RPM", _signed(*diff[2:]) if diff else _pending(c, [R.dry_key(25)])])
     return rows
 
 
 def peer_rows(c):
-    rows = []
+    parts = []
+    for rpm in (5, 25, 45):    # LAMMPS: one row, every RPM it ran
+        keys = [R.dry_key(rpm), R.peer_key("lammps", rpm)]
+        diff = c.angle_difference(*keys)
+        parts.append("%d RPM: %s" % (rpm, "%s (%s)" % (_signed(*diff[2:]), _verdict(*diff[2:])) if diff else _pending(c, keys)))
+    rows = [["wetdem − LAMMPS (rolling: epsd2 vs sds)", "; ".join(parts)]]
     for label, a_key, b_key in [
-            ("wetdem − LAMMPS at %d RPM (rolling: epsd2 vs sds)", None, "peers/lammps_rpm=%d"),
             ("wetdem − LIGGGHTS at 25 RPM (rolling: epsd2 vs cdt)", R.dry_key(25), LIGGGHTS),
-            ("wetdem − LIGGGHTS at 25 RPM, both constant-torque rolling (like for like)", ROLLING, LIGGGHTS),
-            ("constant-torque − epsd2 rolling (wetdem), 25 RPM", ROLLING, R.dry_key(25)),
-            ("STL mesh drum − analytic drum (wetdem), 25 RPM", MESH_DRUM, R.dry_key(25))]:
-        if a_key is None:          # LAMMPS: one row for every RPM it ran
-            parts = []
-            for rpm in (5, 25, 45):
-                diff = c.angle_difference(R.dry_key(rpm), b_key % rpm)
-                parts.append("%d RPM: %s" % (rpm, _signed(*diff[2:]) + " (" + _verdict(*diff[2:]) + ")"
-                                             if diff else _pending(c, [R.dry_key(rpm), b_key % rpm])))
-            rows.append(["wetdem − LAMMPS (rolling: epsd2 vs sds)", "; ".join(parts)])
-            continue
+            ("wetdem − LIGGGHTS at 25 RPM, both constant-torque rolling (like for like)", R.ROLLING_DRUM, LIGGGHTS),
+            ("constant-torque − epsd2 rolling (wetdem), 25 RPM", R.ROLLING_DRUM, R.dry_key(25)),
+            ("STL mesh drum − analytic drum (wetdem), 25 RPM", R.MESH_DRUM, R.dry_key(25))]:
         diff = c.angle_difference(a_key, b_key)
         rows.append([label, "%s (%s; %s vs %s)" % (_signed(*diff[2:]), _verdict(*diff[2:]), _angle(diff[0]),
                                                   _angle(diff[1])) if diff else _pending(c, [a_key, b_key])])

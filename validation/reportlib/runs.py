@@ -59,6 +59,7 @@ LAYOUT = [
 ]
 REFERENCE_WET = "wet_beta_cd/liquid.beta=0.6_liquid.distribution_coefficient=0.5"   # Bo = 0.684
 MESH_DRUM = "dry_mesh/drum.analytic_walls=false"   # the STL drum, compared with dry_rpm/drum.rpm=25
+ROLLING_DRUM = "dry_rolling/particle.rolling_model=constant_torque"   # the 25 RPM drum, constant-torque rolling
 
 
 def expected():
@@ -193,6 +194,10 @@ class Campaign:
 
 def dry_key(rpm):
     return "dry_rpm/drum.rpm=%d" % rpm
+
+
+def peer_key(code, rpm):
+    return "peers/%s_rpm=%d" % (code, rpm)
 
 
 def beta_cd_key(beta, cd):
