@@ -38,6 +38,15 @@ done
 fail() { echo "faults.sh $mode: FAILED: $*" >&2; exit 1; }
 time_of() { awk -v n="$1" -v dt="$dt" 'BEGIN { printf "%.17g", n * dt }'; }
 checkpoint_of() { printf "checkpoint_%010d.h5" "$1"; }
+# the step of the newest checkpoint_*.h5 in directory $1 (0 when there is none); only the newest two
+# are kept, so a given step's file can be gone again before a poll sees it
+newest_checkpoint_step() {
+    local newest
+    newest=$(cd "$1" 2>/dev/null && ls checkpoint_*.h5 2>/dev/null | sort | tail -n 1)
+    [ -n "$newest" ] || { echo 0; return; }
+    newest=${newest#checkpoint_}
+    echo $((10#${newest%.h5}))
+}
 quiet=(--set output.snapshot_interval=0 --set time.output_interval="$(time_of 10)")
 
 # run_bounded SECONDS LOG CMD...: runs CMD in the background; fails when it is still running
@@ -93,7 +102,7 @@ kill-rank)
         --set output.checkpoint_interval="$every" "${quiet[@]}" >"$out/run.log" 2>&1 </dev/null &
     pid=$!
     for _ in $(seq 1 1200); do  # up to 120 s for the run to be under way
-        [ -f "$out/run/$(checkpoint_of 100)" ] && break
+        [ "$(newest_checkpoint_step "$out/run")" -ge 100 ] && break
         kill -0 "$pid" 2>/dev/null || break
         sleep 0.1
     done
@@ -102,7 +111,7 @@ kill-rank)
     # has 100 steps left, and the kill lands mid-run all the same
     for _ in $(seq 1 2000); do
         compgen -G "$out/run/*.tmp" >/dev/null && break
-        [ -f "$out/run/$(checkpoint_of $((steps - 100)))" ] && break
+        [ "$(newest_checkpoint_step "$out/run")" -ge $((steps - 100)) ] && break
         sleep 0.005
     done
     ranks=$(pgrep -P "$pid")
