@@ -68,9 +68,9 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
     saved_.for_each([&](const PairKey& key, const ContactHistory& h) {
         saved_bridges += h.wet && (owned.count(key.first) || owned.count(key.second));
     });
-    // the hand-over is done: its table and keys are not needed before the next save_engaged()
-    saved_.release();
-    std::vector<PairKey>().swap(keys_);
+    // the table and the keys stay allocated for the next rebuild: they were alive at this
+    // rebuild's peak (the neighbour-list build) all the same, and allocating them anew at each
+    // rebuild faulted their pages in again (≈ 2 % of the wet drum's run)
     return saved_bridges - listed_bridges;
 }
 

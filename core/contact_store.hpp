@@ -49,8 +49,8 @@ public:
     [[nodiscard]] std::vector<std::pair<std::uint32_t, std::uint32_t>> bridged_pairs(const ParticleStore& store) const;
     /// After the list was built: every pair takes its saved history (a new pair: none). Returns
     /// how many saved bridges with an owned end (a key of `owned`: the owned particles by global
-    /// id) found no pair (their liquid would be lost: 0). The saved histories and keys are then
-    /// released (their memory too) until the next save_engaged().
+    /// id) found no pair (their liquid would be lost: 0). The saved histories stay until the next
+    /// save_engaged() or clear_saved(), which reuse the table's slots.
     std::size_t take_back(const ParticleStore& store, const NeighborList& list,
                           const std::unordered_map<GlobalId, std::uint32_t>& owned);
     /// The engaged contacts whose lower-gid particle is owned (each contact once over the ranks).

@@ -23,25 +23,26 @@ struct PairKey {
 template <class Value>
 class PairTable {
 public:
-    /// Removes every entry and makes room for `expected` of them without growing.
+    /// Removes every entry and makes room for `expected` of them without growing. The slots are
+    /// kept when there are already enough of them (and fewer than 8 times as many): only their
+    /// used flags are cleared, so a table cleared at every rebuild neither allocates nor writes its
+    /// keys and values again.
     void clear(std::size_t expected = 0)
     {
         std::size_t capacity = 16;
         while (capacity < 2 * expected) capacity *= 2;
-        keys_.resize(capacity);
-        values_.resize(capacity);
-        used_.assign(capacity, 0);
+        if (used_.size() < capacity || used_.size() >= 8 * capacity) {
+            keys_.assign(capacity, PairKey{});
+            values_.assign(capacity, Value{});
+            keys_.shrink_to_fit();
+            values_.shrink_to_fit();
+        }
+        used_.assign(keys_.size(), 0);
         size_ = 0;
     }
     [[nodiscard]] std::size_t size() const noexcept { return size_; }
-    /// Removes every entry and gives the memory back (the next assign() or clear() allocates again).
-    void release()
-    {
-        std::vector<PairKey>().swap(keys_);
-        std::vector<Value>().swap(values_);
-        std::vector<std::uint8_t>().swap(used_);
-        size_ = 0;
-    }
+    /// Number of slots (a power of two, at least twice size()).
+    [[nodiscard]] std::size_t capacity() const noexcept { return used_.size(); }
 
     /// Adds the entry, or replaces the value of an existing key.
     void assign(const PairKey& key, const Value& value)
@@ -87,7 +88,10 @@ private:
         keys.swap(keys_);
         values.swap(values_);
         used.swap(used_);
-        clear(used.empty() ? 8 : used.size());
+        keys_.assign(used.empty() ? 16 : 2 * used.size(), PairKey{});
+        values_.assign(keys_.size(), Value{});
+        used_.assign(keys_.size(), 0);
+        size_ = 0;
         for (std::size_t s = 0; s < used.size(); ++s)
             if (used[s]) assign(keys[s], values[s]);
     }

@@ -1,8 +1,10 @@
 #include "core/particle_store.hpp"
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace wetdem {
 
@@ -78,9 +80,31 @@ void ParticleStore::permute_owned(const std::vector<std::size_t>& order)
 {
     if (num_ghost() != 0 || order.size() != num_owned_)
         throw std::logic_error("ParticleStore::permute_owned: bad order or ghosts present");
-    for_each_field(0, [&order](const FieldInfo&, auto& vec) {
-        auto copy = vec;
-        for (std::size_t k = 0; k < order.size(); ++k) vec[k] = copy[order[k]];
+    // In place, cycle by cycle (no copy of a field: at a rebuild the copies' fresh pages cost
+    // more than the moves). A cycle s -> order[s] -> order[order[s]] -> ... is listed once, as
+    // its slots, then an end mark; each field then moves along every cycle with one temporary.
+    constexpr std::uint32_t end_mark = ~std::uint32_t{0};
+    const std::size_t n = order.size();
+    std::vector<std::uint32_t> cycles;
+    std::vector<char> seen(n, 0);
+    for (std::size_t start = 0; start < n; ++start) {
+        if (seen[start] != 0 || order[start] == start) continue;
+        std::size_t k = start;
+        do {
+            if (order[k] >= n || seen[k] != 0) throw std::logic_error("ParticleStore::permute_owned: order is not a permutation");
+            seen[k] = 1;
+            cycles.push_back(static_cast<std::uint32_t>(k));
+            k = order[k];
+        } while (k != start);
+        cycles.push_back(end_mark);
+    }
+    for_each_field(0, [&cycles](const FieldInfo&, auto& vec) {
+        for (std::size_t c = 0; c < cycles.size(); ++c) {  // one cycle: new vec[slot] = old vec[next slot]
+            const auto first = vec[cycles[c]];
+            for (; cycles[c + 1] != end_mark; ++c) vec[cycles[c]] = vec[cycles[c + 1]];
+            vec[cycles[c]] = first;
+            ++c;  // past the end mark
+        }
     });
 }
 

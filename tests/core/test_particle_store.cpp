@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <stdexcept>
+#include <vector>
+
 using namespace wetdem;
 
 TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every migrated field", "[core]")
@@ -37,6 +40,27 @@ TEST_CASE("Compacting and permuting owned particles keeps each particle's fields
     CHECK(store.gid[0] == 104);
     CHECK(store.x[0].x() == 4.0);
     CHECK(store.gid[2] == 102);
+}
+
+TEST_CASE("Permuting owned particles in place follows every cycle of the order, and refuses an order that is no permutation", "[core]")
+{
+    // order with a 3-cycle (0 1 4), a 2-cycle (2 6), fixed points 3 and 5, and a 1-element tail 7
+    const std::vector<std::size_t> order{1, 4, 6, 3, 0, 5, 2, 7};
+    ParticleStore store;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        store.add_owned(100 + k, Vec3(double(k), 0, 0), Vec3::Zero(), Vec3::Zero(), 1.0 + double(k), 1.0, 1.0);
+        store.wall_history[k][1].share_first = double(k);
+    }
+    store.permute_owned(order);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        INFO("slot " << k);
+        CHECK(store.gid[k] == 100 + order[k]);
+        CHECK(store.x[k].x() == double(order[k]));
+        CHECK(store.radius[k] == 1.0 + double(order[k]));
+        CHECK(store.wall_history[k][1].share_first == double(order[k]));
+    }
+    CHECK_THROWS_AS(store.permute_owned({1, 1, 0, 3, 4, 5, 6, 7}), std::logic_error);
+    CHECK_THROWS_AS(store.permute_owned({8, 0, 1, 2, 3, 4, 5, 6}), std::logic_error);
 }
 
 TEST_CASE("Every field of the registry is saved in checkpoints, and the policies nest as the halo and migration need", "[core]")
