@@ -108,10 +108,10 @@ kill-rank)
     done
     # then, for the hardest case, the moment a checkpoint is being written (a *.tmp is there);
     # a checkpoint can be written faster than this loop looks, so it stops looking once the run
-    # has 100 steps left, and the kill lands mid-run all the same
+    # is half done, and the kill lands mid-run all the same (200 steps, ~1 s, before the end)
     for _ in $(seq 1 2000); do
         compgen -G "$out/run/*.tmp" >/dev/null && break
-        [ "$(newest_checkpoint_step "$out/run")" -ge $((steps - 100)) ] && break
+        [ "$(newest_checkpoint_step "$out/run")" -ge $((steps / 2)) ] && break
         sleep 0.005
     done
     ranks=$(pgrep -P "$pid")
