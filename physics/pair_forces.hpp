@@ -41,6 +41,8 @@ struct PairShare {
 /// Pairs are staged and evaluated in blocks of this many, so that a block's columns stay in the
 /// first cache levels between staging, the law and the write-back.
 constexpr std::size_t k_pair_block = 256;
+/// How many pairs ahead the staging loops prefetch a pair's history.
+constexpr std::size_t k_prefetch_ahead = 8;
 
 /// What pass 1 leaves for pass 2, and the scratch space of pass 1.
 struct PairResults {
@@ -102,6 +104,13 @@ struct Arrays {
     PairShare* share;
     BridgeEvent* events;
 
+    /// Asks for pair p's history to be brought into the cache (the loops over the touching and
+    /// the bridged pairs read it a few pairs later: it is spread over the whole list).
+    void prefetch_history(std::uint32_t p) const noexcept
+    {
+        __builtin_prefetch(reinterpret_cast<const char*>(hist + p));
+        __builtin_prefetch(reinterpret_cast<const char*>(hist + p) + sizeof(ContactHistory) - 1);
+    }
     /// x_first - x_second of pair p (minimum image), m.
     [[nodiscard]] Vec3 separation(std::uint32_t p) const noexcept
     {
@@ -178,6 +187,7 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
         const ContactHistory& h = a.hist[p];
+        if (k + k_prefetch_ahead < count) a.prefetch_history(pairs[k + k_prefetch_ahead]);
         if (!one_species) rows[k] = params.row(a.species[i], a.species[j]);
         batch.push(p);
         batch.put(column::d{}, k, to_lane(a.separation(p)));
@@ -219,6 +229,7 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
     const bool viscous = liquid.viscous;
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
+        if (k + k_prefetch_ahead < count) a.prefetch_history(pairs[k + k_prefetch_ahead]);
         if (!liquid.single()) rows[k] = liquid.row(a.species[i], a.species[j]);
         const Lane3<double> dv = viscous ? to_lane(Vec3(a.v[i] - a.v[j])) : Lane3<double>{0.0, 0.0, 0.0};
         bridges.add(p, to_lane(a.separation(p)), dv, a.radius[i], a.radius[j], a.hist[p].bridge_volume());
