@@ -10,22 +10,35 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 namespace wetdem::drivers {
 
 namespace {
 
-/// Time per phase, the maximum over ranks, printed by rank 0.
+/// Time per phase, the maximum over ranks, printed by rank 0; on several ranks also the least
+/// time a rank spent in each phase, so that an imbalance of the work (one rank's pairs take
+/// longer, the other waits in the next exchange) shows.
 void print_profile(const Simulation& sim, double wall_seconds)
 {
-    std::vector<double> seconds;
-    for (int p = 0; p < static_cast<int>(Phase::Count); ++p) seconds.push_back(sim.timer().seconds(static_cast<Phase>(p)));
-    parallel::allreduce(seconds, parallel::Op::Max, sim.comm());
+    std::vector<double> most;
+    for (int p = 0; p < static_cast<int>(Phase::Count); ++p) most.push_back(sim.timer().seconds(static_cast<Phase>(p)));
+    std::vector<double> least = most;
+    parallel::allreduce(most, parallel::Op::Max, sim.comm());
+    parallel::allreduce(least, parallel::Op::Min, sim.comm());
     if (parallel::rank(sim.comm()) != 0) return;
     std::printf("profile (wall seconds, max over ranks; run %.3f s):\n", wall_seconds);
     for (int p = 0; p < static_cast<int>(Phase::Count); ++p)
-        std::printf("  %-42s %10.3f  %5.1f %%\n", k_phase_names[p], seconds[p], 100.0 * seconds[p] / wall_seconds);
+        std::printf("  %-42s %10.3f  %5.1f %%\n", k_phase_names[p], most[p], 100.0 * most[p] / wall_seconds);
+    if (parallel::size(sim.comm()) == 1) return;
+    const std::pair<Phase, const char*> shown[] = {{Phase::Pairs, "pairs"}, {Phase::Gather, "gather"}, {Phase::Walls, "walls"},
+                                                   {Phase::Halo, "halo"},   {Phase::Liquid, "liquid"}, {Phase::Rebuild, "rebuild"}};
+    std::printf("  least / most a rank spent (s):");
+    for (const auto& [phase, label] : shown)
+        std::printf("%s %s %.3f / %.3f", phase == Phase::Pairs ? "" : ",", label, least[static_cast<int>(phase)],
+                    most[static_cast<int>(phase)]);
+    std::printf("\n");
 }
 
 /// Particles that changed rank, and the time and size of the snapshots and checkpoints (rank 0 prints).

@@ -441,6 +441,12 @@ _io4_error_test(case_too 2 "give no case file" ${_io4_dir}/drum_spun.toml --rest
                 --out ${_io4_out}/bad/o)
 _io4_error_test(end_before 2 "lies before the checkpoint" --restart ${_io4_out}/bad/good.h5 --end-time 1e-5
                 --out ${_io4_out}/bad/o)
+# --profile on 2 ranks also gives the least and the most time a rank spent per phase (issue #15).
+add_test(NAME io4_profile_spread
+         COMMAND ${_io4_dir}/profile_spread.sh ${_io4_tools} --case ${_io4_dir}/drum_spun_wet.toml
+                 --out ${_io4_out}/profile_spread)
+set_tests_properties(io4_profile_spread PROPERTIES PROCESSORS 2 PASS_REGULAR_EXPRESSION "profile_spread.sh: OK")
+list(APPEND _io4_tests io4_profile_spread)
 # Provenance (issue #12): --version, and the commit in summary.json, snapshots and checkpoints.
 add_test(NAME io4_provenance
          COMMAND ${_io4_dir}/provenance.sh ${_io4_tools} --case ${_io4_dir}/drum_spun.toml

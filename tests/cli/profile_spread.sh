@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# --profile on several ranks (issue #15): besides each phase's most time over the ranks it prints
+# one line with the least and the most time a rank spent in the phases where an imbalance of the
+# work shows (pairs, gather, walls, halo, liquid, rebuild), least <= most each; on one rank no
+# such line.
+#   profile_spread.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --out DIR
+set -euo pipefail
+while (($#)); do
+    case "$1" in
+        --mpiexec) mpiexec=$2; shift 2 ;;
+        --wetdem) wetdem=$2; shift 2 ;;
+        --case) case_file=$2; shift 2 ;;
+        --out) out=$2; shift 2 ;;
+        *) echo "profile_spread.sh: unknown argument $1" >&2; exit 2 ;;
+    esac
+done
+fail() { echo "profile_spread.sh: FAIL: $*" >&2; exit 1; }
+rm -rf "$out"; mkdir -p "$out"
+
+"$mpiexec" -n 2 --oversubscribe "$wetdem" "$case_file" --out "$out/np2" --end-time 0.002 --profile >"$out/np2.log" 2>&1 ||
+    { cat "$out/np2.log"; fail "the 2-rank run failed"; }
+line=$(grep '^  least / most a rank spent (s): ' "$out/np2.log") || { cat "$out/np2.log"; fail "no spread line on 2 ranks"; }
+[ "$(grep -c '^  least / most a rank spent' "$out/np2.log")" -eq 1 ] || fail "more than one spread line"
+for phase in pairs gather walls halo liquid rebuild; do
+    [[ $line =~ [:,]\ $phase\ ([0-9.]+)\ /\ ([0-9.]+) ]] || fail "no '$phase least / most' in: $line"
+    awk -v a="${BASH_REMATCH[1]}" -v b="${BASH_REMATCH[2]}" 'BEGIN { exit !(a + 0 <= b + 0) }' ||
+        fail "$phase: least ${BASH_REMATCH[1]} > most ${BASH_REMATCH[2]}"
+done
+"$mpiexec" -n 1 "$wetdem" "$case_file" --out "$out/np1" --end-time 0.002 --profile >"$out/np1.log" 2>&1 ||
+    { cat "$out/np1.log"; fail "the 1-rank run failed"; }
+grep -q '^profile (wall seconds' "$out/np1.log" || fail "no profile on 1 rank"
+! grep -q 'least / most a rank spent' "$out/np1.log" || fail "a spread line on 1 rank"
+echo "profile_spread.sh: OK ($line)"
