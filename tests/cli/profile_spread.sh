@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # --profile on several ranks (issue #15): besides each phase's most time over the ranks it prints
 # one line with the least and the most time a rank spent in the phases where an imbalance of the
-# work shows (pairs, gather, walls, halo, liquid, rebuild), least <= most each; on one rank no
-# such line.
+# work shows (pairs, gather, walls, halo, liquid, rebuild), and one with the least and the most
+# owned particles, listed pairs and touching pairs a rank has at the end; least <= most each; on
+# one rank neither line.
 #   profile_spread.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --out DIR
 set -euo pipefail
 while (($#)); do
@@ -26,8 +27,15 @@ for phase in pairs gather walls halo liquid rebuild; do
     awk -v a="${BASH_REMATCH[1]}" -v b="${BASH_REMATCH[2]}" 'BEGIN { exit !(a + 0 <= b + 0) }' ||
         fail "$phase: least ${BASH_REMATCH[1]} > most ${BASH_REMATCH[2]}"
 done
+work=$(grep '^  work at the end, least / most a rank has: ' "$out/np2.log") || fail "no work line on 2 ranks"
+for count in "owned particles" "listed pairs" "touching pairs"; do
+    [[ $work =~ $count\ ([0-9]+)\ /\ ([0-9]+) ]] || fail "no '$count least / most' in: $work"
+    ((BASH_REMATCH[1] <= BASH_REMATCH[2])) || fail "$count: least ${BASH_REMATCH[1]} > most ${BASH_REMATCH[2]}"
+done
+[[ $work =~ owned\ particles\ ([0-9]+)\ /\ ([0-9]+) ]]
+((BASH_REMATCH[1] > 0)) || fail "a rank without particles: $work"
 "$mpiexec" -n 1 "$wetdem" "$case_file" --out "$out/np1" --end-time 0.002 --profile >"$out/np1.log" 2>&1 ||
     { cat "$out/np1.log"; fail "the 1-rank run failed"; }
 grep -q '^profile (wall seconds' "$out/np1.log" || fail "no profile on 1 rank"
-! grep -q 'least / most a rank spent' "$out/np1.log" || fail "a spread line on 1 rank"
+! grep -q 'least / most a rank' "$out/np1.log" || fail "a spread or work line on 1 rank"
 echo "profile_spread.sh: OK ($line)"
