@@ -6,16 +6,15 @@
 # one rank neither line.
 #   profile_spread.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --out DIR
 set -euo pipefail
-while (($#)); do
-    case "$1" in
-        --mpiexec) mpiexec=$2; shift 2 ;;
-        --wetdem) wetdem=$2; shift 2 ;;
-        --case) case_file=$2; shift 2 ;;
-        --out) out=$2; shift 2 ;;
-        *) echo "profile_spread.sh: unknown argument $1" >&2; exit 2 ;;
-    esac
-done
 fail() { echo "profile_spread.sh: FAIL: $*" >&2; exit 1; }
+declare -A arg=()
+while (($# >= 2)); do
+    [[ $1 =~ ^--(mpiexec|wetdem|case|out)$ ]] || { echo "profile_spread.sh: unknown argument $1" >&2; exit 2; }
+    arg[${1#--}]=$2
+    shift 2
+done
+(($# == 0 && ${#arg[@]} == 4)) || { echo "profile_spread.sh: see the header for the arguments" >&2; exit 2; }
+mpiexec=${arg[mpiexec]} wetdem=${arg[wetdem]} case_file=${arg[case]} out=${arg[out]}
 rm -rf "$out"; mkdir -p "$out"
 
 "$mpiexec" -n 2 --oversubscribe "$wetdem" "$case_file" --out "$out/np2" --end-time 0.002 --profile >"$out/np2.log" 2>&1 ||
