@@ -42,23 +42,28 @@ void print_profile(const Simulation& sim, double wall_seconds)
 }
 
 /// On several ranks: each rank's share of the work at the end of the run, the least and the most
-/// over the ranks (collective; rank 0 prints): owned particles, pairs in its neighbour list and
-/// touching ones among them (a pair with a ghost is evaluated on both of its ranks).
+/// over the ranks (collective; rank 0 prints): owned particles, pairs in its neighbour list,
+/// touching ones among them, and bridged ones that are apart (a pair with a ghost is evaluated on
+/// both of its ranks).
 void print_work_spread(const Simulation& sim)
 {
     if (parallel::size(sim.comm()) == 1) return;
     const NeighborList& list = sim.neighbor_list();
     const std::vector<ContactHistory>& history = sim.contact_store().histories();
-    double touching = 0.0;
-    for (std::size_t p = 0; p < list.num_pairs(); ++p) touching += history[p].touching ? 1.0 : 0.0;
-    std::vector<double> most{static_cast<double>(sim.particles().num_owned()), static_cast<double>(list.num_pairs()), touching};
+    double touching = 0.0, bridged_apart = 0.0;
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) {
+        touching += history[p].touching ? 1.0 : 0.0;
+        bridged_apart += history[p].wet && !history[p].touching ? 1.0 : 0.0;
+    }
+    std::vector<double> most{static_cast<double>(sim.particles().num_owned()), static_cast<double>(list.num_pairs()), touching,
+                             bridged_apart};
     std::vector<double> least = most;
     parallel::allreduce(most, parallel::Op::Max, sim.comm());
     parallel::allreduce(least, parallel::Op::Min, sim.comm());
     if (parallel::rank(sim.comm()) != 0) return;
     std::printf("  work at the end, least / most a rank has: owned particles %.0f / %.0f, listed pairs %.0f / %.0f, "
-                "touching pairs %.0f / %.0f\n",
-                least[0], most[0], least[1], most[1], least[2], most[2]);
+                "touching pairs %.0f / %.0f, bridged pairs apart %.0f / %.0f\n",
+                least[0], most[0], least[1], most[1], least[2], most[2], least[3], most[3]);
 }
 
 /// Particles that changed rank, and the time and size of the snapshots and checkpoints (rank 0 prints).

@@ -2,8 +2,8 @@
 # --profile on several ranks (issue #15): besides each phase's most time over the ranks it prints
 # one line with the least and the most time a rank spent in the phases where an imbalance of the
 # work shows (pairs, gather, walls, halo, liquid, rebuild), and one with the least and the most
-# owned particles, listed pairs and touching pairs a rank has at the end; least <= most each; on
-# one rank neither line.
+# owned particles, listed pairs, touching pairs and bridged pairs apart a rank has at the end;
+# least <= most each; on one rank neither line.
 #   profile_spread.sh --mpiexec MPIEXEC --wetdem WETDEM --case CASE.toml --out DIR
 set -euo pipefail
 fail() { echo "profile_spread.sh: FAIL: $*" >&2; exit 1; }
@@ -27,7 +27,7 @@ for phase in pairs gather walls halo liquid rebuild; do
         fail "$phase: least ${BASH_REMATCH[1]} > most ${BASH_REMATCH[2]}"
 done
 work=$(grep '^  work at the end, least / most a rank has: ' "$out/np2.log") || fail "no work line on 2 ranks"
-for count in "owned particles" "listed pairs" "touching pairs"; do
+for count in "owned particles" "listed pairs" "touching pairs" "bridged pairs apart"; do
     [[ $work =~ $count\ ([0-9]+)\ /\ ([0-9]+) ]] || fail "no '$count least / most' in: $work"
     ((BASH_REMATCH[1] <= BASH_REMATCH[2])) || fail "$count: least ${BASH_REMATCH[1]} > most ${BASH_REMATCH[2]}"
 done
