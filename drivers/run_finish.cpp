@@ -17,16 +17,23 @@ namespace wetdem::drivers {
 
 namespace {
 
+/// The least and the most of each of `values` over the ranks (collective).
+std::pair<std::vector<double>, std::vector<double>> least_and_most(const std::vector<double>& values, MPI_Comm comm)
+{
+    std::vector<double> least = values, most = values;
+    parallel::allreduce(least, parallel::Op::Min, comm);
+    parallel::allreduce(most, parallel::Op::Max, comm);
+    return {least, most};
+}
+
 /// Time per phase, the maximum over ranks, printed by rank 0; on several ranks also the least
 /// time a rank spent in each phase, so that an imbalance of the work (one rank's pairs take
 /// longer, the other waits in the next exchange) shows.
 void print_profile(const Simulation& sim, double wall_seconds)
 {
-    std::vector<double> most;
-    for (int p = 0; p < static_cast<int>(Phase::Count); ++p) most.push_back(sim.timer().seconds(static_cast<Phase>(p)));
-    std::vector<double> least = most;
-    parallel::allreduce(most, parallel::Op::Max, sim.comm());
-    parallel::allreduce(least, parallel::Op::Min, sim.comm());
+    std::vector<double> seconds;
+    for (int p = 0; p < static_cast<int>(Phase::Count); ++p) seconds.push_back(sim.timer().seconds(static_cast<Phase>(p)));
+    const auto [least, most] = least_and_most(seconds, sim.comm());
     if (parallel::rank(sim.comm()) != 0) return;
     std::printf("profile (wall seconds, max over ranks; run %.3f s):\n", wall_seconds);
     for (int p = 0; p < static_cast<int>(Phase::Count); ++p)
@@ -55,11 +62,9 @@ void print_work_spread(const Simulation& sim)
         touching += history[p].touching ? 1.0 : 0.0;
         bridged_apart += history[p].wet && !history[p].touching ? 1.0 : 0.0;
     }
-    std::vector<double> most{static_cast<double>(sim.particles().num_owned()), static_cast<double>(list.num_pairs()), touching,
-                             bridged_apart};
-    std::vector<double> least = most;
-    parallel::allreduce(most, parallel::Op::Max, sim.comm());
-    parallel::allreduce(least, parallel::Op::Min, sim.comm());
+    const auto [least, most] = least_and_most(
+        {static_cast<double>(sim.particles().num_owned()), static_cast<double>(list.num_pairs()), touching, bridged_apart},
+        sim.comm());
     if (parallel::rank(sim.comm()) != 0) return;
     std::printf("  work at the end, least / most a rank has: owned particles %.0f / %.0f, listed pairs %.0f / %.0f, "
                 "touching pairs %.0f / %.0f, bridged pairs apart %.0f / %.0f\n",
