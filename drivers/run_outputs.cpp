@@ -7,7 +7,6 @@
 #include "drivers/step_count.hpp"
 #include "drivers/wall_clock.hpp"
 #include "parallel/comm.hpp"
-#include "parallel/partition.hpp"
 #include "physics/wall_surface.hpp"
 
 #include <algorithm>
@@ -115,7 +114,7 @@ void RunOutputs::write_step_outputs()
 
 double RunOutputs::write_row(double steps_per_second)
 {
-    const double imbalance = parallel::load_imbalance(sim_.particles().num_owned(), comm_);
+    const double imbalance = sim_.measure_imbalance();
     const physics::LiquidTally liquid = total_liquid(sim_);
     drift_ = sim_.liquid_drift(liquid);
     const double angle = observer_.angle_of_repose(sim_);

@@ -10,6 +10,7 @@
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
 #include "parallel/partition.hpp"
+#include "parallel/work_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -59,9 +60,10 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
     // over ranks is the full per-cell count.
     const int me = parallel::rank(comm_), n_ranks = parallel::size(comm_);
-    std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
-    for (std::size_t k = me; k < particles.size(); k += n_ranks) ++counts[grid_.cell_of(grid_.wrap(particles[k].x))];
-    cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
+    std::vector<std::int64_t> work(static_cast<std::size_t>(grid_.num_cells()), 0);
+    for (std::size_t k = me; k < particles.size(); k += n_ranks)
+        work[grid_.cell_of(grid_.wrap(particles[k].x))] += parallel::WorkWeights::particle;
+    cell_owner_ = parallel::decompose(grid_, work, {}, comm_);
 
     // per species (one without [[species]] tables: [particle] and [liquid]): density and film
     std::vector<double> density{spec_.particle.density}, film_fraction{spec_.liquid.initial_film_fraction};
@@ -169,8 +171,8 @@ void Simulation::advance()
     if (forced || rebuild_requested_ || moved2 > half_skin * half_skin) {
         rebalance_requested_ = false;
         rebuild_requested_ = false;
-        imbalance_ = parallel::load_imbalance(store_.num_owned(), comm_);
-        rebuild(forced || imbalance_ > spec_.parallel.rebalance_threshold);
+        imbalance_ = measure_imbalance();
+        rebuild(forced || rebalance_due());
         timer_.mark(Phase::Rebuild);
     } else {
         halo_.start_update(store_);  // finished inside compute_forces, after the owned-owned pairs
@@ -222,9 +224,10 @@ void Simulation::rebuild(bool repartition)
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
     if (repartition) {
-        std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
-        for (std::size_t i = 0; i < store_.num_owned(); ++i) ++counts[grid_.cell_of(store_.x[i])];
-        cell_owner_ = parallel::decompose(grid_, counts, cell_owner_, comm_);
+        const std::vector<std::int64_t> work = parallel::particle_work(list_, contacts_.histories(), store_.num_owned());
+        std::vector<std::int64_t> cell_work(static_cast<std::size_t>(grid_.num_cells()), 0);
+        for (std::size_t i = 0; i < store_.num_owned(); ++i) cell_work[grid_.cell_of(store_.x[i])] += work[i];
+        cell_owner_ = parallel::decompose(grid_, cell_work, cell_owner_, comm_);
         ++rebalances_;
     }
     std::vector<int> dest(store_.num_owned());
@@ -239,7 +242,23 @@ void Simulation::rebuild(bool repartition)
     migrations_ += sent;
     if (repartition) rebalance_migrations_ += sent;
     arrange_after_migration();
+    if (repartition) imbalance_after_cut_ = measure_imbalance();
     std::copy(store_.x.begin(), store_.x.begin() + static_cast<std::ptrdiff_t>(store_.num_owned()), store_.x_at_build.begin());
+}
+
+double Simulation::measure_imbalance() const
+{
+    std::int64_t mine = 0;
+    for (const std::int64_t w : parallel::particle_work(list_, contacts_.histories(), store_.num_owned())) mine += w;
+    return parallel::load_imbalance(static_cast<double>(mine), comm_);
+}
+
+bool Simulation::rebalance_due() const
+{
+    // A cut that could not do better than the threshold (coarse cells, few per rank) is not
+    // repeated at every rebuild: the work must have drifted 1 % past what that cut gave.
+    constexpr double k_drift_past_last_cut = 1.01;
+    return imbalance_ > spec_.parallel.rebalance_threshold && imbalance_ > k_drift_past_last_cut * imbalance_after_cut_;
 }
 
 void Simulation::arrange_after_migration()

@@ -97,7 +97,11 @@ public:
     [[nodiscard]] const io::SimulationSpec& spec() const noexcept { return spec_; }
     [[nodiscard]] const PhaseTimer& timer() const noexcept { return timer_; }
     [[nodiscard]] PhaseTimer& timer() noexcept { return timer_; }
+    /// max / mean over the ranks of the work of the owned particles (parallel/work_model.hpp), at
+    /// the last rebuild test.
     [[nodiscard]] double imbalance() const noexcept { return imbalance_; }
+    /// The same, now (the list and contacts of the last step). Collective.
+    [[nodiscard]] double measure_imbalance() const;
     [[nodiscard]] std::int64_t rebuilds() const noexcept { return rebuilds_; }
     [[nodiscard]] std::int64_t rebalances() const noexcept { return rebalances_; }
     /// Particles this rank has sent to other ranks since this Simulation was made (the
@@ -181,6 +185,8 @@ private:
     [[nodiscard]] double max_displacement_squared();  // also reduces the stop flag
     /// Throws CaseError when a particle moved further than the skin since the last build (collective).
     void refuse_runaway(double moved2);
+    /// The work imbalance is past parallel.rebalance_threshold, and past what the last re-cut gave.
+    [[nodiscard]] bool rebalance_due() const;
 
     io::SimulationSpec spec_;
     MPI_Comm comm_;
@@ -213,6 +219,7 @@ private:
     parallel::ParticleCensus census_;
     PhaseTimer timer_;
     double imbalance_ = 1.0;
+    double imbalance_after_cut_ = 1.0;  // right after the last re-cut (1 before any)
     bool rebalance_requested_ = false;
     bool rebuild_requested_ = false;
     const volatile std::sig_atomic_t* stop_flag_ = nullptr;

@@ -8,6 +8,7 @@
 #include "parallel/comm.hpp"
 #include "parallel/migration.hpp"
 #include "parallel/partition.hpp"
+#include "parallel/work_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -42,9 +43,9 @@ void Simulation::restore(const io::CheckpointState& state)
     const double r_max = grid_radius(spec_, parallel::allreduce(r_local, parallel::Op::Max, comm_));
     set_up_grid(r_max);
     set_up_meshes(r_max);
-    std::vector<std::int64_t> counts(static_cast<std::size_t>(grid_.num_cells()), 0);
-    for (std::size_t i = 0; i < n; ++i) ++counts[grid_.cell_of(in.x_at_build[i])];
-    cell_owner_ = parallel::decompose(grid_, counts, {}, comm_);
+    std::vector<std::int64_t> work(static_cast<std::size_t>(grid_.num_cells()), 0);
+    for (std::size_t i = 0; i < n; ++i) work[grid_.cell_of(in.x_at_build[i])] += parallel::WorkWeights::particle;
+    cell_owner_ = parallel::decompose(grid_, work, {}, comm_);
 
     // 2. this rank's slab as owned particles, every field as saved (species of the case's)
     store_ = in;

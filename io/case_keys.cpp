@@ -285,7 +285,7 @@ std::vector<KeyEntry> build_key_table()
         number_key("neighbor.skin", k_positive, member(&S::neighbor, &NeighborSpec::skin), {"m", "Verlet skin"}),
 
         number_key("parallel.rebalance_threshold", k_at_least_one, member(&S::parallel, &ParallelSpec::rebalance_threshold),
-                   {"-", "re-partition when max/mean owned particles exceeds it"}),
+                   {"-", "re-cut the domain when max/mean work per rank (particles and their pairs, `parallel/work_model.hpp`) exceeds it and what the last cut gave by 1 %"}),
         integer_key("parallel.audit_interval", 1, member(&S::parallel, &ParallelSpec::audit_interval),
                     {"", "steps between conservation audits"}),
         integer_key("parallel.force_rebalance_step", -1, member(&S::parallel, &ParallelSpec::force_rebalance_step),

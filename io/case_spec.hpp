@@ -125,7 +125,7 @@ struct NeighborSpec {         // [neighbor]
 };
 
 struct ParallelSpec {         // [parallel]
-    double rebalance_threshold = 1.1;  ///< re-partition when max/mean owned particles exceeds it (`parallel.rebalance_threshold`)
+    double rebalance_threshold = 1.05; ///< re-cut when max/mean work per rank exceeds it (`parallel.rebalance_threshold`)
     std::int64_t audit_interval = 1000;///< steps between conservation audits (`parallel.audit_interval`)
     std::int64_t force_rebalance_step = -1;  ///< >= 0: re-partition once at this step (tests) (`parallel.force_rebalance_step`)
 };

@@ -142,7 +142,8 @@ TEST_CASE("In a sheared box the migration count grows by the owner changes of ev
 {
     const MPI_Comm comm = MPI_COMM_WORLD;
     const int n_ranks = parallel::size(comm);
-    const auto spec = testing::sheared_box_spec(false);
+    auto spec = testing::sheared_box_spec(false);
+    spec.parallel.rebalance_threshold = 1e9;  // the one re-balance is the requested one
     const auto particles = testing::sheared_particles(spec);
     GlobalId max_id = 0;
     for (const auto& p : particles) max_id = std::max(max_id, p.id);
@@ -167,7 +168,9 @@ TEST_CASE("In a sheared box the migration count grows by the owner changes of ev
     CHECK(mismatches == 0);
     INFO("migrations: " << last.migrations << ", by re-balancing: " << rebalance_moves);
     if (n_ranks > 1) {
-        CHECK(last.migrations > 100);
+        // how many depends on where the cuts fall (2 ranks: ~100); the floor only says that
+        // the shear does carry particles across the cuts, so the count is put to the test
+        CHECK(last.migrations - rebalance_moves > 50);
         CHECK(rebalance_moves > 0);
     } else {
         CHECK(last.migrations == 0);
