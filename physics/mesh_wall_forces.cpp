@@ -7,6 +7,11 @@
 namespace wetdem::physics {
 namespace {
 
+/// Relative slack of the candidates' distance bound (see the header), of the body point's
+/// distance from the origin plus the reach: far above the rounding of either distance, far
+/// below any skin.
+constexpr double k_distance_bound_slack = 1e-9;
+
 bool share_a_vertex(const TriangleMesh& mesh, std::uint32_t a, std::uint32_t b) noexcept
 {
     for (const std::uint32_t va : mesh.corners[a])
@@ -37,21 +42,26 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
     offsets_.assign(1, 0);
     cand_mesh_.clear();
     cand_triangle_.clear();
+    cand_distance_.clear();
+    binned_point_.clear();
     block_of_.assign(s.num_owned(), k_free_slot);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
         const std::size_t before = cand_triangle_.size();
         for (std::uint32_t m = 0; m < meshes.size(); ++m) {
             const double reach = s.radius[i] + margin + meshes[m].bridge_reach;
             const Vec3 p = binned_at_[m].to_body(s.x[i]);
+            binned_point_.push_back(p);
             const std::uint32_t *first, *last;
             meshes[m].grid.near(p, first, last);
             const TriangleMesh& mesh = meshes[m].mesh;
             for (const std::uint32_t* tri = first; tri != last; ++tri) {
                 const ClosestPoint q = closest_point_on_triangle(p, mesh.corner(*tri, 0), mesh.corner(*tri, 1),
                                                                  mesh.corner(*tri, 2));
-                if ((p - q.point).squaredNorm() < reach * reach) {
+                const double d2 = (p - q.point).squaredNorm();
+                if (d2 < reach * reach) {
                     cand_mesh_.push_back(m);
                     cand_triangle_.push_back(*tri);
+                    cand_distance_.push_back(std::sqrt(d2));
                 }
             }
         }
@@ -59,7 +69,10 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
                                       [](const MeshSlotRecord& r, GlobalId id) { return r.particle < id; });
         auto last = first;
         while (last != carried.end() && last->particle == s.gid[i]) ++last;
-        if (cand_triangle_.size() == before && first == last) continue;
+        if (cand_triangle_.size() == before && first == last) {
+            binned_point_.resize(binned_point_.size() - meshes.size());
+            continue;
+        }
         block_of_[i] = static_cast<std::uint32_t>(particle_.size());
         particle_.push_back(static_cast<std::uint32_t>(i));
         MeshSlots& slots = slots_.emplace_back();
@@ -94,10 +107,21 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
     while (first < last && mesh_of[first] < m) ++first;
     std::uint32_t end = first;
     while (end < last && mesh_of[end] == m) ++end;
-    sphere_mesh_contacts(mesh.mesh, pose.to_body(x), r, mesh.bridge_reach, cand_triangle_.data() + first, end - first,
-                         found_, work_);
-
+    // of those, the ones the distance bound (see the header) leaves in reach, in their order
+    const Vec3 p = pose.to_body(x);
+    const double moved = (p - binned_point_[n * binned_at_.size() + m]).norm();
+    const double bound = r + mesh.bridge_reach + moved + k_distance_bound_slack * (p.norm() + r + mesh.bridge_reach);
+    within_.clear();
+    for (std::uint32_t k = first; k < end; ++k)
+        if (cand_distance_[k] < bound) within_.push_back(cand_triangle_[k]);
     MeshSlots& slots = slots_[n];
+    if (within_.empty() && slots.empty()) {  // nothing found, nothing to release
+        found_.clear();
+        claimed_.clear();
+        return;
+    }
+    sphere_mesh_contacts(mesh.mesh, p, r, mesh.bridge_reach, within_.data(), within_.size(), found_, work_);
+
     const auto count = static_cast<std::uint32_t>(slots.size());
     taken_.assign(count, 0);
     claimed_.assign(found_.size(), k_free_slot);

@@ -27,7 +27,12 @@
 // of ranks.
 // Candidates: at each binning, the triangles of m within r_i + bridge_reach + margin of p (TriangleGrid); they
 // stay valid while the particle's lab displacement plus the mesh's body-frame drift since the
-// binning stays below margin (MeshContacts::needs_binning). Units: SI.
+// binning stays below margin (MeshContacts::needs_binning). Each candidate keeps its distance
+// d_0 from the body point p_0 of the binning; at a step the triangle is at least d_0 - |p - p_0|
+// from p (triangle inequality), so only the candidates with d_0 < r_i + bridge_reach + |p - p_0|
+// (+ a slack far above rounding) can be near and go to the exact test: the others are skipped
+// with the same contacts found. A particle riding on a turning wall barely moves in its body
+// frame, so it tests little more than the triangles it touches. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
 #include "physics/contact_batch.hpp"
@@ -121,10 +126,13 @@ private:
     std::vector<MeshSlots> slots_;           // per near particle
     std::vector<std::uint32_t> offsets_;     // compressed rows: near particle -> (mesh, triangle) candidates
     std::vector<std::uint32_t> cand_mesh_, cand_triangle_;
+    std::vector<double> cand_distance_;      // per candidate: its triangle's distance from the binned point, m
+    std::vector<Vec3> binned_point_;         // per near particle and mesh (n * meshes + m): body point at the binning
     std::vector<std::uint32_t> block_of_;    // owned index -> near particle, or k_free_slot
     std::vector<MeshPose> binned_at_;
     double margin_ = 0.0;
     // scratch of one step
+    std::vector<std::uint32_t> within_;   // the candidates that may be within reach this step
     std::vector<MeshContact> found_, work_;
     std::vector<std::uint32_t> claimed_;  // per found contact: its slot
     std::vector<unsigned char> taken_;    // per slot of the particle: claimed this step
