@@ -121,6 +121,11 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
         return;
     }
     sphere_mesh_contacts(mesh.mesh, p, r, mesh.bridge_reach, within_.data(), within_.size(), found_, work_);
+    if (keep_their_slots(slots, m)) {  // each contact claims its own slot, k; nothing else changes
+        claimed_.resize(found_.size());
+        for (std::uint32_t k = 0; k < claimed_.size(); ++k) claimed_[k] = k;
+        return;
+    }
 
     const auto count = static_cast<std::uint32_t>(slots.size());
     taken_.assign(count, 0);
@@ -179,6 +184,16 @@ void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& m
         fresh.mesh = m;
         fresh.triangle = found_[k].triangle;
     }
+}
+
+bool MeshContacts::keep_their_slots(const MeshSlots& slots, std::uint32_t m) const noexcept
+{
+    if (slots.size() != found_.size()) return false;
+    for (std::size_t k = 0; k < found_.size(); ++k)
+        if (slots[k].mesh != m || slots[k].triangle != found_[k].triangle ||
+            !(found_[k].overlap > 0.0 || slots[k].history.wet))
+            return false;
+    return true;
 }
 
 std::vector<MeshSlotRecord> MeshContacts::slot_records(const ParticleStore& s) const

@@ -121,6 +121,11 @@ private:
     /// Finds particle n's contacts with mesh m at time t and gives each its slot (see the header).
     void contacts_of(std::size_t n, std::uint32_t m, const MeshWall& mesh, const MeshPose& pose, const Vec3& x,
                      double r);
+    /// Whether the contacts found (found_, on mesh m) are the particle's slots one to one, in
+    /// order: slot k on mesh m and on contact k's triangle, which it may claim. Then the claims
+    /// of contacts_of give each contact its own slot and change nothing else (no other slot has
+    /// that triangle, since the contacts' triangles differ), the particle's steady state.
+    [[nodiscard]] bool keep_their_slots(const MeshSlots& slots, std::uint32_t m) const noexcept;
 
     std::vector<std::uint32_t> particle_;    // owned index of each near particle
     std::vector<MeshSlots> slots_;           // per near particle
