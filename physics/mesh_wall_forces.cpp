@@ -39,18 +39,15 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
     for (const MeshWall& m : meshes) binned_at_.push_back(mesh_pose(m.motion, t));
     particle_.clear();
     slots_.clear();
-    offsets_.assign(1, 0);
-    cand_mesh_.clear();
-    cand_triangle_.clear();
-    cand_distance_.clear();
-    binned_point_.clear();
+    runs_.clear();
+    candidates_.clear();
     block_of_.assign(s.num_owned(), k_free_slot);
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        const std::size_t before = cand_triangle_.size();
+        const std::size_t before = candidates_.size();
         for (std::uint32_t m = 0; m < meshes.size(); ++m) {
             const double reach = s.radius[i] + margin + meshes[m].bridge_reach;
             const Vec3 p = binned_at_[m].to_body(s.x[i]);
-            binned_point_.push_back(p);
+            const auto first_candidate = static_cast<std::uint32_t>(candidates_.size());
             const std::uint32_t *first, *last;
             meshes[m].grid.near(p, first, last);
             const TriangleMesh& mesh = meshes[m].mesh;
@@ -58,26 +55,25 @@ void MeshContacts::bin(const ParticleStore& s, const std::vector<MeshWall>& mesh
                 const ClosestPoint q = closest_point_on_triangle(p, mesh.corner(*tri, 0), mesh.corner(*tri, 1),
                                                                  mesh.corner(*tri, 2));
                 const double d2 = (p - q.point).squaredNorm();
-                if (d2 < reach * reach) {
-                    cand_mesh_.push_back(m);
-                    cand_triangle_.push_back(*tri);
-                    cand_distance_.push_back(std::sqrt(d2));
-                }
+                if (d2 < reach * reach) candidates_.push_back({std::sqrt(d2), *tri});
             }
+            std::sort(candidates_.begin() + first_candidate, candidates_.end(), [](const Candidate& a, const Candidate& b) {
+                return a.distance != b.distance ? a.distance < b.distance : a.triangle < b.triangle;
+            });
+            runs_.push_back({p, first_candidate, static_cast<std::uint32_t>(candidates_.size())});
         }
         auto first = std::lower_bound(carried.begin(), carried.end(), s.gid[i],
                                       [](const MeshSlotRecord& r, GlobalId id) { return r.particle < id; });
         auto last = first;
         while (last != carried.end() && last->particle == s.gid[i]) ++last;
-        if (cand_triangle_.size() == before && first == last) {
-            binned_point_.resize(binned_point_.size() - meshes.size());
+        if (candidates_.size() == before && first == last) {  // near no mesh: its runs (all empty) go
+            runs_.resize(runs_.size() - meshes.size());
             continue;
         }
         block_of_[i] = static_cast<std::uint32_t>(particle_.size());
         particle_.push_back(static_cast<std::uint32_t>(i));
         MeshSlots& slots = slots_.emplace_back();
         for (; first != last; ++first) slots.push_back(first->slot);
-        offsets_.push_back(static_cast<std::uint32_t>(cand_triangle_.size()));
     }
 }
 
@@ -101,19 +97,16 @@ const MeshSlots* MeshContacts::slots_of(std::size_t i) const noexcept
 void MeshContacts::contacts_of(std::size_t n, std::uint32_t m, const MeshWall& mesh, const MeshPose& pose,
                                const Vec3& x, double r)
 {
-    // this particle's candidates on mesh m: a run of the (mesh, triangle) rows
-    const std::uint32_t* mesh_of = cand_mesh_.data();
-    std::uint32_t first = offsets_[n], last = offsets_[n + 1];
-    while (first < last && mesh_of[first] < m) ++first;
-    std::uint32_t end = first;
-    while (end < last && mesh_of[end] == m) ++end;
-    // of those, the ones the distance bound (see the header) leaves in reach, in their order
+    // this particle's candidates on mesh m that the distance bound (see the header) leaves in
+    // reach: the nearest ones, then in ascending triangle order
+    const CandidateRun& run = runs_[n * binned_at_.size() + m];
     const Vec3 p = pose.to_body(x);
-    const double moved = (p - binned_point_[n * binned_at_.size() + m]).norm();
+    const double moved = (p - run.point).norm();
     const double bound = r + mesh.bridge_reach + moved + k_distance_bound_slack * (p.norm() + r + mesh.bridge_reach);
     within_.clear();
-    for (std::uint32_t k = first; k < end; ++k)
-        if (cand_distance_[k] < bound) within_.push_back(cand_triangle_[k]);
+    for (std::uint32_t k = run.first; k < run.end && candidates_[k].distance < bound; ++k)
+        within_.push_back(candidates_[k].triangle);
+    std::sort(within_.begin(), within_.end());
     MeshSlots& slots = slots_[n];
     if (within_.empty() && slots.empty()) {  // nothing found, nothing to release
         found_.clear();

@@ -31,7 +31,8 @@
 // d_0 from the body point p_0 of the binning; at a step the triangle is at least d_0 - |p - p_0|
 // from p (triangle inequality), so only the candidates with d_0 < r_i + bridge_reach + |p - p_0|
 // (+ a slack far above rounding) can be near and go to the exact test: the others are skipped
-// with the same contacts found. A particle riding on a turning wall barely moves in its body
+// with the same contacts found. A particle's candidates on a mesh are kept nearest first, so
+// the ones in reach are a prefix of them (tested in ascending triangle order). A particle riding on a turning wall barely moves in its body
 // frame, so it tests little more than the triangles it touches. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
@@ -127,12 +128,20 @@ private:
     /// that triangle, since the contacts' triangles differ), the particle's steady state.
     [[nodiscard]] bool keep_their_slots(const MeshSlots& slots, std::uint32_t m) const noexcept;
 
+    struct Candidate {
+        double distance;         // of the triangle from the binned point, m
+        std::uint32_t triangle;
+    };
+    /// One near particle's candidates on one mesh.
+    struct CandidateRun {
+        Vec3 point;              // the particle's body point at the binning, m
+        std::uint32_t first, end;  // its candidates, candidates_[first, end): nearest first
+    };
+
     std::vector<std::uint32_t> particle_;    // owned index of each near particle
     std::vector<MeshSlots> slots_;           // per near particle
-    std::vector<std::uint32_t> offsets_;     // compressed rows: near particle -> (mesh, triangle) candidates
-    std::vector<std::uint32_t> cand_mesh_, cand_triangle_;
-    std::vector<double> cand_distance_;      // per candidate: its triangle's distance from the binned point, m
-    std::vector<Vec3> binned_point_;         // per near particle and mesh (n * meshes + m): body point at the binning
+    std::vector<CandidateRun> runs_;         // per near particle and mesh: n * meshes + m
+    std::vector<Candidate> candidates_;
     std::vector<std::uint32_t> block_of_;    // owned index -> near particle, or k_free_slot
     std::vector<MeshPose> binned_at_;
     double margin_ = 0.0;
