@@ -27,7 +27,13 @@
 // of ranks.
 // Candidates: at each binning, the triangles of m within r_i + bridge_reach + margin of p (TriangleGrid); they
 // stay valid while the particle's lab displacement plus the mesh's body-frame drift since the
-// binning stays below margin (MeshContacts::needs_binning). Units: SI.
+// binning stays below margin (MeshContacts::needs_binning). Each candidate keeps its distance
+// d_0 from the body point p_0 of the binning; at a step the triangle is at least d_0 - |p - p_0|
+// from p (triangle inequality), so only the candidates with d_0 < r_i + bridge_reach + |p - p_0|
+// (+ a slack far above rounding) can be near and go to the exact test: the others are skipped
+// with the same contacts found. A particle's candidates on a mesh are kept nearest first, so
+// the ones in reach are a prefix of them (tested in ascending triangle order). A particle riding on a turning wall barely moves in its body
+// frame, so it tests little more than the triangles it touches. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
 #include "physics/contact_batch.hpp"
@@ -116,15 +122,31 @@ private:
     /// Finds particle n's contacts with mesh m at time t and gives each its slot (see the header).
     void contacts_of(std::size_t n, std::uint32_t m, const MeshWall& mesh, const MeshPose& pose, const Vec3& x,
                      double r);
+    /// Whether the contacts found (found_, on mesh m) are the particle's slots one to one, in
+    /// order: slot k on mesh m and on contact k's triangle, which it may claim. Then the claims
+    /// of contacts_of give each contact its own slot and change nothing else (no other slot has
+    /// that triangle, since the contacts' triangles differ), the particle's steady state.
+    [[nodiscard]] bool keep_their_slots(const MeshSlots& slots, std::uint32_t m) const noexcept;
+
+    struct Candidate {
+        double distance;         // of the triangle from the binned point, m
+        std::uint32_t triangle;
+    };
+    /// One near particle's candidates on one mesh.
+    struct CandidateRun {
+        Vec3 point;              // the particle's body point at the binning, m
+        std::uint32_t first, end;  // its candidates, candidates_[first, end): nearest first
+    };
 
     std::vector<std::uint32_t> particle_;    // owned index of each near particle
     std::vector<MeshSlots> slots_;           // per near particle
-    std::vector<std::uint32_t> offsets_;     // compressed rows: near particle -> (mesh, triangle) candidates
-    std::vector<std::uint32_t> cand_mesh_, cand_triangle_;
+    std::vector<CandidateRun> runs_;         // per near particle and mesh: n * meshes + m
+    std::vector<Candidate> candidates_;
     std::vector<std::uint32_t> block_of_;    // owned index -> near particle, or k_free_slot
     std::vector<MeshPose> binned_at_;
     double margin_ = 0.0;
     // scratch of one step
+    std::vector<std::uint32_t> within_;   // the candidates that may be within reach this step
     std::vector<MeshContact> found_, work_;
     std::vector<std::uint32_t> claimed_;  // per found contact: its slot
     std::vector<unsigned char> taken_;    // per slot of the particle: claimed this step
