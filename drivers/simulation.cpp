@@ -57,8 +57,8 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
     set_up_meshes(r_max);
     check_mesh_overlaps(spec_, meshes_, particles);
 
-    // Initial cut: each rank counts a share of the list (every rank holds all of it), the sum
-    // over ranks is the full per-cell count.
+    // Initial cut, by particles (no contact is known yet): each rank weighs a share of the list
+    // (every rank holds all of it), the sum over ranks is the full per-cell work.
     const int me = parallel::rank(comm_), n_ranks = parallel::size(comm_);
     std::vector<std::int64_t> work(static_cast<std::size_t>(grid_.num_cells()), 0);
     for (std::size_t k = me; k < particles.size(); k += n_ranks)
