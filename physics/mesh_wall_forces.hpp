@@ -32,8 +32,9 @@
 // from p (triangle inequality), so only the candidates with d_0 < r_i + bridge_reach + |p - p_0|
 // (+ a slack far above rounding) can be near and go to the exact test: the others are skipped
 // with the same contacts found. A particle's candidates on a mesh are kept nearest first, so
-// the ones in reach are a prefix of them (tested in ascending triangle order). A particle riding on a turning wall barely moves in its body
-// frame, so it tests little more than the triangles it touches. Units: SI.
+// the ones in reach are a prefix of them (tested in ascending triangle order). A particle riding
+// on a turning wall barely moves in its body frame, so it tests little more than the triangles
+// it touches. Units: SI.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
 #include "physics/contact_batch.hpp"

@@ -2,9 +2,9 @@
 // A uniform grid over a mesh in its body frame, for the triangles near a point: each triangle is
 // listed in every cell whose centre is within reach + h of it, h = (sqrt 3 / 2) x the cell edge
 // (a cell's half diagonal; the distance grown by a relative 1e-6 against rounding); the
-// triangles near p are those of p's cell. Since p is within h of its cell's centre, every triangle within
-// `reach` of p (closer than reach to some point of it) is among them; the caller tests the
-// distance exactly. Testing the cells' centres rather than the triangles' bounding boxes keeps a
+// triangles near p are those of p's cell. Since p is within h of its cell's centre, every
+// triangle within `reach` of p (closer than reach to some point of it) is among them; the
+// caller tests the distance exactly. Testing the cells' centres rather than the triangles' bounding boxes keeps a
 // long slanted triangle (an end plate's ring sector) out of the many cells of its box it never
 // comes near. The cell edge is 2 reach, grown so that the grid has at most k_max_cells cells.
 // Lists are in ascending triangle order. Units: m.
