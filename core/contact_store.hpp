@@ -1,6 +1,7 @@
 #pragma once
-// The contact history of a run, in one place: one ContactHistory per pair of the neighbour list
-// (histories()[p] belongs to pair p of the last build), and its hand-over across a rebuild, keyed
+// The contact history of a run, in one place: the histories of the pairs of the neighbour list
+// (histories()[p] belongs to pair p of the last build; only pairs that have touched or held a
+// bridge hold one, core/pair_histories.hpp), and its hand-over across a rebuild, keyed
 // by the canonical pair (lower global id first), so a contact keeps its springs and its bridge
 // whatever the particles' local indices, ranks and list positions become:
 //   save_engaged(store, list)        before the rebuild: every engaged contact (ContactHistory::engaged) by key
@@ -11,6 +12,7 @@
 // No MPI: the records travel through parallel/ (migration, checkpoint redistribution).
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
+#include "core/pair_histories.hpp"
 #include "core/pair_table.hpp"
 #include "core/particle_store.hpp"
 
@@ -30,9 +32,9 @@ struct HistoryRecord {
 
 class ContactStore {
 public:
-    /// History of each pair of the last list build, in pair order.
-    [[nodiscard]] std::vector<ContactHistory>& histories() noexcept { return histories_; }
-    [[nodiscard]] const std::vector<ContactHistory>& histories() const noexcept { return histories_; }
+    /// History of each pair of the last list build, by pair.
+    [[nodiscard]] PairHistories& histories() noexcept { return histories_; }
+    [[nodiscard]] const PairHistories& histories() const noexcept { return histories_; }
 
     /// Before a rebuild: keeps the history of every engaged contact of the list, by key (replacing
     /// whatever was saved).
@@ -41,7 +43,7 @@ public:
     /// the ghosts have been removed from the store).
     [[nodiscard]] std::vector<HistoryRecord> records_of(std::size_t i, const NeighborList& list) const;
     /// Forgets every saved history.
-    void clear_saved() { saved_.clear(); }
+    void clear_saved();
     /// Adds (or replaces) saved histories.
     void adopt(const std::vector<HistoryRecord>& records);
     /// Local index pairs of the saved bridges whose two particles are both in the store: the
@@ -57,9 +59,14 @@ public:
     [[nodiscard]] std::vector<HistoryRecord> engaged_owned(const ParticleStore& store, const NeighborList& list) const;
 
 private:
-    std::vector<ContactHistory> histories_;
-    std::vector<PairKey> keys_;  // of the pairs of the list save_engaged() saw (valid after its ghosts are gone)
-    PairTable<ContactHistory> saved_;
+    PairHistories histories_;
+    // The hand-over: the engaged contacts saved and adopted since the last save_engaged(), their
+    // index by key, and the index of the record of each pool slot of histories_ (k_no_record
+    // where it is not engaged), which keeps the keys for records_of() once the ghosts are gone.
+    static constexpr std::uint32_t k_no_record = 0xffffffffu;
+    std::vector<HistoryRecord> saved_;
+    PairTable<std::uint32_t> saved_index_;
+    std::vector<std::uint32_t> record_of_slot_;
 };
 
 }  // namespace wetdem

@@ -12,7 +12,7 @@ namespace wetdem::drivers {
 
 namespace {
 
-const std::vector<ContactHistory>& histories(const Simulation& sim) { return sim.contact_store().histories(); }
+const PairHistories& histories(const Simulation& sim) { return sim.contact_store().histories(); }
 
 /// Liquid in the mesh wall bridges of each owned particle, m^3.
 std::vector<double> mesh_bridge_liquid(const Simulation& sim)
@@ -134,7 +134,7 @@ std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)
         c.first = s.gid[i];
         c.second = s.gid[j];
         c.overlap = s.radius[i] + s.radius[j] - dist;
-        c.normal_force = dist > 0.0 ? results.force_on_first(list, p).dot(d) / dist : 0.0;  // 0 before a restart's first step
+        c.normal_force = dist > 0.0 ? results.force_on_first(list, histories(sim), p).dot(d) / dist : 0.0;  // 0 before a restart's first step
         c.bridge_volume = h.wet ? h.bridge_volume() : 0.0;
         out.push_back(c);
     }

@@ -56,7 +56,7 @@ void print_work_spread(const Simulation& sim)
 {
     if (parallel::size(sim.comm()) == 1) return;
     const NeighborList& list = sim.neighbor_list();
-    const std::vector<ContactHistory>& history = sim.contact_store().histories();
+    const PairHistories& history = sim.contact_store().histories();
     double touching = 0.0, bridged_apart = 0.0;
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         touching += history[p].touching ? 1.0 : 0.0;

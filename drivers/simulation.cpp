@@ -381,8 +381,9 @@ void Simulation::reconcile_bridges()
 std::vector<std::pair<PairKey, ContactHistory*>> Simulation::listed_pairs_for_test()
 {
     std::vector<std::pair<PairKey, ContactHistory*>> out;
+    PairHistories& histories = contacts_.histories();
     for (std::size_t p = 0; p < list_.num_pairs(); ++p)
-        out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &contacts_.histories()[p]});
+        if (histories.has_slot(p)) out.push_back({{store_.gid[list_.first[p]], store_.gid[list_.second[p]]}, &histories.claim(p)});
     return out;
 }
 

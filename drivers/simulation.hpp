@@ -149,13 +149,14 @@ public:
 
     // ---- read-only views of the state, for drivers/measures.hpp and the observer ----
     [[nodiscard]] const NeighborList& neighbor_list() const noexcept { return list_; }
-    /// The history of every listed pair, in list order.
+    /// The history of every listed pair, by pair.
     [[nodiscard]] const ContactStore& contact_store() const noexcept { return contacts_; }
     /// The pair results of the last step (empty before the first step of a restart).
     [[nodiscard]] const physics::PairResults& pair_results() const noexcept { return pair_results_; }
 
-    /// For tests only (corrupting a copy to see the audit catch it): every pair this rank lists,
-    /// with its writable history; valid until the next step.
+    /// For tests only (corrupting a copy to see the audit catch it): every pair this rank lists
+    /// that holds a history (every touching or bridged one), with that writable history; valid
+    /// until the next step.
     [[nodiscard]] std::vector<std::pair<PairKey, ContactHistory*>> listed_pairs_for_test();
 
     /// What a checkpoint holds of this rank: owned particles (with force, torque and positions

@@ -142,7 +142,7 @@ std::optional<std::string> audit_particles(const ParticleStore& store, const Par
 }
 
 std::optional<std::string> audit_bridges(const ParticleStore& store, const NeighborList& list,
-                                         const std::vector<ContactHistory>& history, const Halo& halo,
+                                         const PairHistories& history, const Halo& halo,
                                          std::int64_t step, MPI_Comm comm)
 {
     const int me = rank(comm);

@@ -7,6 +7,7 @@
 //    >= 0, and the two copies of every cross-rank bridge agree bit for bit (DESIGN.md §4).
 // A failure gives every rank the same one-line message naming the step and the particle(s).
 #include "core/contact_history.hpp"
+#include "core/pair_histories.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "parallel/halo.hpp"
@@ -39,7 +40,7 @@ struct ParticleCensus {
 /// copy bit for bit. Returns the failure message (identical on every rank: the lowest pair
 /// wins), or nothing. Collective over comm.
 [[nodiscard]] std::optional<std::string> audit_bridges(const ParticleStore& store, const NeighborList& list,
-                                                       const std::vector<ContactHistory>& history, const Halo& halo,
+                                                       const PairHistories& history, const Halo& halo,
                                                        std::int64_t step, MPI_Comm comm);
 
 }  // namespace wetdem::parallel

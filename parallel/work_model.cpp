@@ -4,7 +4,7 @@
 
 namespace wetdem::parallel {
 
-std::vector<std::int64_t> particle_work(const NeighborList& list, const std::vector<ContactHistory>& histories,
+std::vector<std::int64_t> particle_work(const NeighborList& list, const PairHistories& histories,
                                         std::size_t num_owned)
 {
     if (histories.size() != list.num_pairs()) throw std::logic_error("particle_work: one history per listed pair");

@@ -12,6 +12,7 @@
 // apart (its bridge force, its shares) ≈ 4 more. Deterministic: the same particles and contacts
 // give the same weights on any rank.
 #include "core/contact_history.hpp"
+#include "core/pair_histories.hpp"
 #include "core/neighbor_list.hpp"
 
 #include <cstddef>
@@ -30,7 +31,7 @@ struct WorkWeights {
 
 /// w_i of each of the `num_owned` owned particles of the list's last build, whose pair p has the
 /// history histories[p]. \pre histories.size() == list.num_pairs().
-[[nodiscard]] std::vector<std::int64_t> particle_work(const NeighborList& list, const std::vector<ContactHistory>& histories,
+[[nodiscard]] std::vector<std::int64_t> particle_work(const NeighborList& list, const PairHistories& histories,
                                                       std::size_t num_owned);
 
 }  // namespace wetdem::parallel

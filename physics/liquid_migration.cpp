@@ -64,7 +64,7 @@ std::vector<std::uint32_t> owned_ends(const ParticleStore& s, const NeighborList
 }  // namespace
 
 void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                               const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
+                               const LiquidBridgeParams& params, const PairHistories& history,
                                LiquidStep& step)
 {
     const std::vector<double>& film_start = step.film_start;
@@ -125,13 +125,13 @@ void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const
 }
 
 void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                     const LiquidBridgeParams& params, std::vector<ContactHistory>& history, LiquidStep& step)
+                     const LiquidBridgeParams& params, PairHistories& history, LiquidStep& step)
 {
     // Per pair, the same arithmetic on every rank that holds it. `added` is reused to hold the
     // excess each end takes back into its film.
     const std::vector<double>& film_start = step.film_start;
     for (const std::uint32_t p : step.touched_pairs()) {
-        ContactHistory& h = history[p];
+        ContactHistory& h = history.claim(p);  // it has a slot: it touches or is bridged
         BridgeOffer* end = step.touch(p, h).end;
         if (events[p] == BridgeEvent::rupture) {
             h.share_first = h.share_second = 0.0;
@@ -165,7 +165,7 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
         }
 }
 
-LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history) noexcept
+LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const PairHistories& history) noexcept
 {
     LiquidTally t;
     for (std::size_t i = 0; i < s.num_owned(); ++i) {
@@ -184,7 +184,7 @@ LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const
     return t;
 }
 
-ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history)
+ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list, const PairHistories& history)
 {
     ParticleLiquid out;
     out.liquid.assign(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));

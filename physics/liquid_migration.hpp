@@ -21,6 +21,7 @@
 //     partner-id order.
 // Units: m^3.
 #include "core/contact_history.hpp"
+#include "core/pair_histories.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "physics/liquid_bridge.hpp"
@@ -100,13 +101,13 @@ struct BridgeExcess {
 /// Phase A. \pre step.begin() called and step.film_start holds the films of this step's start.
 /// \post the owned ends of the touched pairs hold their offers; owned films debited / credited.
 void apply_local_liquid_events(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                               const LiquidBridgeParams& params, const std::vector<ContactHistory>& history,
+                               const LiquidBridgeParams& params, const PairHistories& history,
                                LiquidStep& step);
 
 /// Phase C. \pre the ghost ends of touched pairs hold their owners' offers (phase B).
 /// \post history shares and flags final; owned films hold their returned excess.
 void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vector<BridgeEvent>& events,
-                     const LiquidBridgeParams& params, std::vector<ContactHistory>& history, LiquidStep& step);
+                     const LiquidBridgeParams& params, PairHistories& history, LiquidStep& step);
 
 /// Sums over owned particles: films, own shares of bridges (wall bridges included), and the
 /// count of particle-particle bridges whose lower-gid particle is owned (each once over all ranks).
@@ -119,7 +120,7 @@ struct LiquidTally {
     [[nodiscard]] double total() const noexcept { return film + bridges + wall_bridges; }
 };
 [[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
-                                       const std::vector<ContactHistory>& history) noexcept;
+                                       const PairHistories& history) noexcept;
 
 /// Liquid held by each owned particle, the observable of the reference paper's Fig. 7D: its film
 /// plus half of each of its particle-particle bridges plus the whole of its wall bridges, m^3
@@ -133,6 +134,6 @@ struct ParticleLiquid {
     std::vector<double> own;
 };
 [[nodiscard]] ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list,
-                                                 const std::vector<ContactHistory>& history);
+                                                 const PairHistories& history);
 
 }  // namespace wetdem::physics

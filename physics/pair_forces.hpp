@@ -10,14 +10,18 @@
 //  2. gather: each owned particle adds the results of its incident pairs in the order of the
 //     partners' global ids (+f for the lower-gid end, -f for the other; negation is exact).
 // The sum, and with it the trajectory, is then the same on any number of ranks. Pass 1 writes
-// each end's share (force and torque on that particle) straight into the particle's incidence
-// entry (NeighborList::slot_first / slot_second), so pass 2 reads each particle's shares in one
-// run of memory; entries of pairs that exert nothing hold zeros (adding +0 changes no sum).
+// each end's share (force and torque on that particle) into the pair's two share lines, which
+// sit at its history slot (core/pair_histories.hpp: only pairs that have touched or held a
+// bridge have one), so the shares take room only for those pairs and are written front to back.
+// Each incidence entry names the share line pass 2 adds for it: its pair's while the pair exerts
+// a force, else line 0, which holds zeros (adding +0 changes no sum). An entry's line changes
+// only when its pair starts or stops exerting.
 // Parameters come per species pair (physics/species_pairs.hpp): a block of pairs looks up each
 // pair's row by the two particles' species; a run of one species passes its one set (no lookup).
 #include "core/cell_grid.hpp"
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
+#include "core/pair_histories.hpp"
 #include "core/particle_store.hpp"
 #include "physics/bridge_batch.hpp"
 #include "physics/contact_batch.hpp"
@@ -46,9 +50,12 @@ constexpr std::size_t k_prefetch_ahead = 8;
 
 /// What pass 1 leaves for pass 2, and the scratch space of pass 1.
 struct PairResults {
-    /// One per incidence entry of the list (and the dump slot last): the share of the entry's
-    /// pair on the entry's particle, zero where the pair exerts no force.
+    /// Line 0: zeros. Lines 1 + 2 s and 2 + 2 s: the shares on the first and the second end of
+    /// the pair with history slot s (PairHistories), written while the pair exerts a force.
     std::vector<PairShare> share;
+    /// One per incidence entry of the list (and the dump slot last): the line of `share` that
+    /// holds the share of the entry's pair on the entry's particle, 0 while the pair exerts none.
+    std::vector<std::uint32_t> entry_share;
     std::vector<std::uint8_t> exerts_force;    ///< per pair, 1: it exerts a force this step (touching or bridged)
     std::vector<std::uint8_t> exerted_before;  ///< exerts_force of the previous call (same list build)
     /// 0 only for a pair known not to be engaged (ContactHistory::engaged) at the end of the last
@@ -56,20 +63,22 @@ struct PairResults {
     /// the list is rebuilt. It stays valid because between two calls a pair can only gain a
     /// bridge while it touches (the liquid events).
     std::vector<std::uint8_t> may_be_engaged;
-    /// The list build that share, exerts_force and may_be_engaged belong to (all three are set
-    /// up again when the list is rebuilt).
+    /// The list build that entry_share, exerts_force and may_be_engaged belong to (all three are
+    /// set up again when the list is rebuilt).
     std::uint64_t list_build = ~std::uint64_t{0};
     std::vector<std::uint32_t> touching_pairs;  ///< this step's touching pairs
     std::vector<std::uint32_t> apart_engaged;   ///< this step's apart pairs that may be engaged, then the bridged ones
     ContactBatch touching;                      ///< one block of touching pairs
     BridgeBatch bridged;                        ///< one block of bridged pairs (liquid runs)
 
-    /// Force of pair p on its lower-gid particle in the last call, N. \pre one end of p is owned
-    [[nodiscard]] Vec3 force_on_first(const NeighborList& list, std::size_t p) const noexcept
+    /// Force of pair p on its lower-gid particle in the last call, N (`history`: the pairs' histories then).
+    [[nodiscard]] Vec3 force_on_first(const NeighborList& list, const PairHistories& history, std::size_t p) const noexcept
     {
         if (exerts_force.size() != list.num_pairs() || exerts_force[p] == 0) return Vec3::Zero();
-        return list.slot_first[p] != list.dump_slot() ? share[list.slot_first[p]].force : Vec3(-share[list.slot_second[p]].force);
+        return share[first_line(history.slots()[p])].force;
     }
+    /// The share lines of the pair with history slot s: first end, then second end (the next line).
+    [[nodiscard]] static std::uint32_t first_line(std::uint32_t s) noexcept { return 1 + 2 * s; }
 };
 
 /// Liquid event of a pair in the current step.
@@ -90,8 +99,6 @@ namespace pair_pass {
 struct Arrays {
     const std::uint32_t* first;
     const std::uint32_t* second;
-    const std::uint32_t* slot_first;
-    const std::uint32_t* slot_second;
     const Vec3* x;
     const Vec3* v;
     const Vec3* omega;
@@ -100,16 +107,20 @@ struct Arrays {
     const std::uint8_t* species;
     const CellGrid* grid;
     bool periodic;
-    ContactHistory* hist;
-    PairShare* share;
+    const std::uint32_t* hist_slot;  ///< per pair: its slot in `hist` (PairHistories)
+    ContactHistory* hist;            ///< the histories held; set once every touching pair has a slot
+    PairShare* share;                ///< the share lines (PairResults::share), set with hist
     BridgeEvent* events;
 
+    /// The history of pair p. \pre p has a slot (it touches, or may be engaged)
+    [[nodiscard]] ContactHistory& history(std::uint32_t p) const noexcept { return hist[hist_slot[p]]; }
     /// Asks for pair p's history to be brought into the cache (the loops over the touching and
-    /// the bridged pairs read it a few pairs later: it is spread over the whole list).
+    /// the bridged pairs read it a few pairs later: it is spread over the whole pool).
     void prefetch_history(std::uint32_t p) const noexcept
     {
-        __builtin_prefetch(reinterpret_cast<const char*>(hist + p));
-        __builtin_prefetch(reinterpret_cast<const char*>(hist + p) + sizeof(ContactHistory) - 1);
+        const char* h = reinterpret_cast<const char*>(hist + hist_slot[p]);
+        __builtin_prefetch(h);
+        __builtin_prefetch(h + sizeof(ContactHistory) - 1);
     }
     /// x_first - x_second of pair p (minimum image), m.
     [[nodiscard]] Vec3 separation(std::uint32_t p) const noexcept
@@ -120,8 +131,9 @@ struct Arrays {
     /// Writes pair p's shares: f and torque_first on the first end, -f and torque_second on the other.
     void put_shares(std::uint32_t p, const Vec3& f, const Vec3& torque_first, const Vec3& torque_second) const noexcept
     {
-        share[slot_first[p]] = {f, torque_first};
-        share[slot_second[p]] = {-f, torque_second};
+        PairShare* const line = share + PairResults::first_line(hist_slot[p]);
+        line[0] = {f, torque_first};
+        line[1] = {-f, torque_second};
     }
 };
 
@@ -186,7 +198,7 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
     batch.clear(k_pair_block);
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k], i = a.first[p], j = a.second[p];
-        const ContactHistory& h = a.hist[p];
+        const ContactHistory& h = a.history(p);
         if (k + k_prefetch_ahead < count) a.prefetch_history(pairs[k + k_prefetch_ahead]);
         if (!one_species) rows[k] = params.row(a.species[i], a.species[j]);
         batch.push(p);
@@ -199,7 +211,7 @@ void touching_block(const Arrays& a, const std::uint32_t* pairs, std::size_t cou
     bridges.clear(liquid != nullptr ? k_pair_block : 0);
     for (std::size_t k = 0; k < count; ++k) {
         const std::uint32_t p = pairs[k];
-        ContactHistory& h = a.hist[p];
+        ContactHistory& h = a.history(p);
         h.tangential_spring = to_vec3(batch.get(column::tangential_spring{}, k));
         h.rolling_spring = to_vec3(batch.get(column::rolling_spring{}, k));
         h.touching = true;
@@ -232,7 +244,7 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
         if (k + k_prefetch_ahead < count) a.prefetch_history(pairs[k + k_prefetch_ahead]);
         if (!liquid.single()) rows[k] = liquid.row(a.species[i], a.species[j]);
         const Lane3<double> dv = viscous ? to_lane(Vec3(a.v[i] - a.v[j])) : Lane3<double>{0.0, 0.0, 0.0};
-        bridges.add(p, to_lane(a.separation(p)), dv, a.radius[i], a.radius[j], a.hist[p].bridge_volume());
+        bridges.add(p, to_lane(a.separation(p)), dv, a.radius[i], a.radius[j], a.history(p).bridge_volume());
     }
     evaluate_bridge_block(bridges, liquid, rows);
     for (std::size_t k = 0; k < count; ++k) {
@@ -250,19 +262,21 @@ inline void apart_bridge_block(const Arrays& a, const std::uint32_t* pairs, std:
 /// change only by the liquid events (see PairResults::may_be_engaged). `between` runs once the
 /// pairs of two owned particles are classified and before any ghost is read (the ghosts' halo
 /// update can finish there).
+/// Every touching pair is given a history slot (PairHistories::claim) before the blocks run.
 /// \pre history.size() == list.num_pairs()  \post results and events sized num_pairs
 template <class Law>
 void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const CellGrid& grid,
                     const SpeciesPairTable<typename Law::Params>& params,
                     const BridgeParamsTable* liquid, double dt,
-                    std::vector<ContactHistory>& history, PairResults& results, std::vector<BridgeEvent>& events,
+                    PairHistories& history, PairResults& results, std::vector<BridgeEvent>& events,
                     const std::function<void()>& between = {})
 {
     static_assert(is_contact_law<Law>::value, "not a contact law");
     const std::size_t n_pairs = list.num_pairs();
-    if (results.list_build != list.build_count() || results.share.size() != list.incidence.size() + 1 ||
+    if (results.list_build != list.build_count() || results.entry_share.size() != list.incidence.size() + 1 ||
         results.may_be_engaged.size() != n_pairs) {
-        results.share.assign(list.incidence.size() + 1, PairShare{});
+        results.entry_share.assign(list.incidence.size() + 1, 0);
+        results.share.assign(1, PairShare{});
         results.exerts_force.assign(n_pairs, 0);
         results.may_be_engaged.resize(n_pairs);
         for (std::size_t p = 0; p < n_pairs; ++p) results.may_be_engaged[p] = history[p].engaged();
@@ -273,10 +287,10 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     events.assign(n_pairs, BridgeEvent::none);
     results.touching_pairs.resize(n_pairs);
     results.apart_engaged.resize(n_pairs);
-    const pair_pass::Arrays a{list.first.data(), list.second.data(), list.slot_first.data(), list.slot_second.data(),
-                              s.x.data(),        s.v.data(),      s.omega.data(),      s.radius.data(),
-                              s.mass.data(),     s.species.data(), &grid,           grid.any_periodic(), history.data(),
-                              results.share.data(), events.data()};
+    pair_pass::Arrays a{list.first.data(), list.second.data(), s.x.data(),      s.v.data(),
+                        s.omega.data(),    s.radius.data(), s.mass.data(),   s.species.data(),
+                        &grid,             grid.any_periodic(), history.slots(), nullptr,
+                        nullptr,           events.data()};
     std::uint8_t* const exerts_force = results.exerts_force.data();
     std::uint8_t* const may_be_engaged = results.may_be_engaged.data();
     std::uint32_t* const touching = results.touching_pairs.data();
@@ -288,21 +302,35 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
     if (between) between();
     pair_pass::classify(a, list.num_local_pairs(), n_pairs, exerts_force, may_be_engaged, touching, n_touching, apart, n_apart);
 
+    // every touching pair gets a history slot (a pair that may be engaged has one already), and
+    // with it its share lines
+    for (std::size_t c = 0; c < n_touching; ++c)
+        if (!history.has_slot(touching[c])) history.claim(touching[c]);
+    a.hist = history.pool();
+    results.share.resize(PairResults::first_line(static_cast<std::uint32_t>(history.num_held())));
+    a.share = results.share.data();
+
     // 1b. the contacts of the apart pairs that may be engaged open; the bridged ones kept
     std::size_t n_bridged_apart = 0;
     for (std::size_t c = 0; c < n_apart; ++c) {
         const std::uint32_t p = apart[c];
-        ContactHistory& h = history[p];
+        ContactHistory& h = a.history(p);
         if (h.touching || h.formed_dry) open_contact(h);
         may_be_engaged[p] = h.wet;
         exerts_force[p] = h.wet;  // apart, bridged
         apart[n_bridged_apart] = p;
         n_bridged_apart += h.wet;
     }
-    // the pairs that exerted a force in the last call and exert none now leave zeros behind
+    // the entries of the pairs that start exerting a force name their share lines, those of the
+    // pairs that stop name line 0 (zeros)
     const std::uint8_t* const exerted_before = results.exerted_before.data();
-    for (std::size_t p = 0; p < n_pairs; ++p)
-        if (exerted_before[p] > exerts_force[p]) a.put_shares(static_cast<std::uint32_t>(p), Vec3::Zero(), Vec3::Zero(), Vec3::Zero());
+    std::uint32_t* const entry_share = results.entry_share.data();
+    for (std::size_t p = 0; p < n_pairs; ++p) {
+        if (exerted_before[p] == exerts_force[p]) continue;
+        const std::uint32_t line = exerts_force[p] != 0 ? PairResults::first_line(a.hist_slot[p]) : 0;
+        entry_share[list.slot_first[p]] = line;
+        entry_share[list.slot_second[p]] = line == 0 ? 0 : line + 1;
+    }
 
     // 1c. the touching pairs, block by block
     for (std::size_t k = 0; k < n_touching; k += k_pair_block)
@@ -324,6 +352,6 @@ void gather_pair_forces(ParticleStore& s, const NeighborList& list, PairResults&
 /// Number of touching pairs counted once over all ranks: a pair is counted by the rank that
 /// owns its lower-gid particle.
 [[nodiscard]] std::size_t count_owned_contacts(const ParticleStore& s, const NeighborList& list,
-                                               const std::vector<ContactHistory>& history) noexcept;
+                                               const PairHistories& history) noexcept;
 
 }  // namespace wetdem::physics

@@ -22,12 +22,12 @@ TEST_CASE("A particle's work is its own plus one term per listed pair, more for 
     NeighborList list;
     list.build(s, grid, 0.5e-3);
     REQUIRE(list.num_pairs() == 3);
-    std::vector<ContactHistory> histories(3);
+    PairHistories histories(3);
     for (std::size_t p = 0; p < 3; ++p) {
         const GlobalId lower = s.gid[list.first[p]];
-        if (lower == 1) histories[p].touching = true;  // 0-1 touches (a touching bridge counts as touching)
-        if (lower == 1) histories[p].wet = true;
-        if (lower == 2) histories[p].wet = true;  // 1-2 is a bridge apart; 2-3 is listed only
+        if (lower == 1) histories.claim(p).touching = true;  // 0-1 touches (a touching bridge counts as touching)
+        if (lower == 1) histories.claim(p).wet = true;
+        if (lower == 2) histories.claim(p).wet = true;  // 1-2 is a bridge apart; 2-3 is listed only
     }
     const std::vector<std::int64_t> work = parallel::particle_work(list, histories, s.num_owned());
     const std::int64_t touching = W::listed_pair_end + W::touching_pair_end, apart = W::listed_pair_end + W::bridged_apart_end;
@@ -37,7 +37,7 @@ TEST_CASE("A particle's work is its own plus one term per listed pair, more for 
     CHECK(work[3] == W::particle + W::listed_pair_end);
 
     // before any list is built: the particles alone
-    CHECK(parallel::particle_work(NeighborList{}, {}, 4) == std::vector<std::int64_t>(4, W::particle));
+    CHECK(parallel::particle_work(NeighborList{}, PairHistories{}, 4) == std::vector<std::int64_t>(4, W::particle));
 }
 
 namespace {
