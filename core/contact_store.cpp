@@ -95,12 +95,4 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
     return saved_bridges - listed_bridges;
 }
 
-std::vector<HistoryRecord> ContactStore::engaged_owned(const ParticleStore& store, const NeighborList& list) const
-{
-    std::vector<HistoryRecord> out;
-    for (std::size_t p = 0; p < list.num_pairs(); ++p)
-        if (histories_[p].engaged() && !store.is_ghost(list.first[p])) out.push_back({key_of(p, store, list), histories_[p]});
-    return out;
-}
-
 }  // namespace wetdem

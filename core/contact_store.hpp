@@ -9,6 +9,7 @@
 //   adopt(records)                those that arrived with particles from other ranks
 //   bridged_pairs(store)          the local index pairs of the saved bridges whose two ends are here
 //   take_back(store, list, owned) after the new list is built: each listed pair takes its history
+//   for_each_engaged_owned        the contacts a checkpoint holds (each once over the ranks)
 // No MPI: the records travel through parallel/ (migration, checkpoint redistribution).
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
@@ -55,8 +56,15 @@ public:
     /// save_engaged() or clear_saved(), which reuse the table's slots.
     std::size_t take_back(const ParticleStore& store, const NeighborList& list,
                           const std::unordered_map<GlobalId, std::uint32_t>& owned);
-    /// The engaged contacts whose lower-gid particle is owned (each contact once over the ranks).
-    [[nodiscard]] std::vector<HistoryRecord> engaged_owned(const ParticleStore& store, const NeighborList& list) const;
+    /// fn(key, history) for each engaged contact whose lower-gid particle is owned (each contact
+    /// once over the ranks), in pair order, without copying them.
+    template <class Fn>
+    void for_each_engaged_owned(const ParticleStore& store, const NeighborList& list, Fn&& fn) const
+    {
+        for (std::size_t p = 0; p < list.num_pairs(); ++p)
+            if (histories_[p].engaged() && !store.is_ghost(list.first[p]))
+                fn(PairKey{store.gid[list.first[p]], store.gid[list.second[p]]}, histories_[p]);
+    }
 
 private:
     PairHistories histories_;

@@ -159,7 +159,8 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.initial_particles = census_.count;
     out.initial_id_checksum = census_.id_checksum;
     out.live_particles = &store_;  // written from the store itself (its owned particles): no copy
-    for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
+    out.live_contacts = &contacts_;  // likewise the contacts: read from the contact store at the write
+    out.live_list = &list_;
     out.meshes = static_cast<int>(meshes_.size());
     for (const physics::MeshSlotRecord& r : mesh_contacts_.slot_records(store_))
         out.mesh_contacts.push_back({r.particle, r.index, r.slot.mesh, r.slot.triangle, r.slot.history});

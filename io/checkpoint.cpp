@@ -129,13 +129,26 @@ void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& s
 }
 
 /// Group `name` of keyed histories (contacts, mesh contacts): ids (rows x width) uint64 and the
-/// history datasets, this rank's block `rows`.
-void write_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width, const std::vector<std::uint64_t>& ids,
-                           const HistoryColumns& hist, const char* id_units, MPI_Comm comm, h5::H5Status& status)
+/// history datasets, this rank's block `rows`, in that order: make_ids() and make_histories()
+/// return them in row order, and the ids are freed before the histories are made.
+template <class MakeIds, class MakeHistories>
+void write_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width, MakeIds&& make_ids,
+                           MakeHistories&& make_histories, const char* id_units, MPI_Comm comm, h5::H5Status& status)
 {
     h5::Handle g = h5::create_group(root, name, status);
-    h5::write_rows(g.get(), "ids", rows, {width}, ids.data(), id_units, comm, status);
-    write_histories(g.get(), rows, {}, hist, comm, status);
+    h5::write_rows(g.get(), "ids", rows, {width}, make_ids().data(), id_units, comm, status);
+    write_histories(g.get(), rows, {}, make_histories(), comm, status);
+}
+
+/// fn(lower id, higher id, history) for each contact to write: the live ones, else state.contacts.
+template <class Fn>
+void for_each_contact(const CheckpointState& state, Fn&& fn)
+{
+    if (state.live_contacts != nullptr)
+        state.live_contacts->for_each_engaged_owned(*state.live_particles, *state.live_list,
+                                                    [&fn](const PairKey& key, const ContactHistory& h) { fn(key.first, key.second, h); });
+    else
+        for (const ContactRecord& r : state.contacts) fn(r.first, r.second, r.history);
 }
 
 HistoryColumns read_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width,
@@ -440,6 +453,12 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 
 CheckpointState detached(CheckpointState state)
 {
+    if (state.live_contacts) {
+        state.contacts.clear();
+        for_each_contact(state, [&state](GlobalId a, GlobalId b, const ContactHistory& h) { state.contacts.push_back({a, b, h}); });
+        state.live_contacts = nullptr;
+        state.live_list = nullptr;
+    }
     if (state.live_particles) {
         state.particles = *state.live_particles;
         state.particles.clear_ghosts();
@@ -456,8 +475,9 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const ParticleStore& particles = state.live_particles ? *state.live_particles : state.particles;
     const std::size_t owned = particles.num_owned();
     const KeyOrder p = id_order(particles, comm);
-    std::vector<OrderKey> keys(state.contacts.size());
-    for (std::size_t k = 0; k < keys.size(); ++k) keys[k] = {state.contacts[k].first, state.contacts[k].second};
+    std::vector<OrderKey> keys;
+    for_each_contact(state, [&keys](GlobalId a, GlobalId b, const ContactHistory&) { keys.push_back({a, b}); });
+    const std::size_t n_contacts = keys.size();
     const KeyOrder c(keys, comm);
     std::optional<KeyOrder> mc;  // only with meshes (the same on every rank): no collective otherwise
     if (state.meshes > 0) {
@@ -518,33 +538,45 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
             write_ordered_field(g.get(), f, column, owned, p, walls, comm, status);
         });
     }
-    {
-        std::vector<std::uint64_t> ids(2 * state.contacts.size());
-        HistoryColumns hist;
-        hist.resize(state.contacts.size());
-        for (std::size_t k = 0; k < state.contacts.size(); ++k) {
-            ids[2 * k] = state.contacts[k].first;
-            ids[2 * k + 1] = state.contacts[k].second;
-            hist.set(k, plain(state.contacts[k].history));
-        }
-        write_keyed_histories(root, "contacts", cb, 2, c.apply(ids, 2), ordered(c, std::move(hist), 1), "", comm, status);
-    }
+    write_keyed_histories(
+        root, "contacts", cb, 2,
+        [&] {
+            std::vector<std::uint64_t> ids;
+            ids.reserve(2 * n_contacts);
+            for_each_contact(state, [&ids](GlobalId a, GlobalId b, const ContactHistory&) { ids.insert(ids.end(), {a, b}); });
+            return c.apply(ids, 2);
+        },
+        [&] {
+            HistoryColumns hist;
+            hist.resize(n_contacts);
+            std::size_t k = 0;
+            for_each_contact(state, [&](GlobalId, GlobalId, const ContactHistory& h) { hist.set(k++, plain(h)); });
+            return ordered(c, std::move(hist), 1);
+        },
+        "", comm, status);
     if (mc) {
         h5::write_attribute(root, "meshes", static_cast<std::int64_t>(state.meshes), status);
         h5::write_attribute(root, "mesh_contacts", static_cast<std::uint64_t>(mb.total), status);
-        std::vector<std::uint64_t> ids(4 * state.mesh_contacts.size());
-        HistoryColumns hist;
-        hist.resize(state.mesh_contacts.size());
-        for (std::size_t k = 0; k < state.mesh_contacts.size(); ++k) {
-            const MeshContactRecord& r = state.mesh_contacts[k];
-            ids[4 * k] = r.particle;
-            ids[4 * k + 1] = r.index;
-            ids[4 * k + 2] = r.mesh;
-            ids[4 * k + 3] = r.triangle;
-            hist.set(k, plain(r.history));
-        }
-        write_keyed_histories(root, "mesh_contacts", mb, 4, mc->apply(ids, 4), ordered(*mc, std::move(hist), 1),
-                              "particle id, slot index, mesh, triangle", comm, status);
+        const std::vector<MeshContactRecord>& records = state.mesh_contacts;
+        write_keyed_histories(
+            root, "mesh_contacts", mb, 4,
+            [&] {
+                std::vector<std::uint64_t> ids(4 * records.size());
+                for (std::size_t k = 0; k < records.size(); ++k) {
+                    ids[4 * k] = records[k].particle;
+                    ids[4 * k + 1] = records[k].index;
+                    ids[4 * k + 2] = records[k].mesh;
+                    ids[4 * k + 3] = records[k].triangle;
+                }
+                return mc->apply(ids, 4);
+            },
+            [&] {
+                HistoryColumns hist;
+                hist.resize(records.size());
+                for (std::size_t k = 0; k < records.size(); ++k) hist.set(k, plain(records[k].history));
+                return ordered(*mc, std::move(hist), 1);
+            },
+            "particle id, slot index, mesh, triangle", comm, status);
     }
     {
         h5::Handle g = h5::create_group(root, "observables", status);

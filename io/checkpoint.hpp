@@ -33,6 +33,8 @@
 // x_at_build (positions at the last neighbour-list build) makes the restarted run rebuild at
 // the same steps as the uninterrupted one.
 #include "core/contact_history.hpp"
+#include "core/contact_store.hpp"
+#include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "io/case_spec.hpp"
 #include "io/errors.hpp"
@@ -87,6 +89,11 @@ struct CheckpointState {
     /// outlive the write).
     const ParticleStore* live_particles = nullptr;
     std::vector<ContactRecord> contacts;
+    /// Write only: when set (with live_list and live_particles, the store the list was built
+    /// on), the contacts written are the run's (ContactStore::for_each_engaged_owned) instead of
+    /// `contacts`, so that a checkpoint does not copy them; they must outlive the write.
+    const ContactStore* live_contacts = nullptr;
+    const NeighborList* live_list = nullptr;
     /// Mesh walls of the case (0: none; then the file has no mesh contacts) and the mesh
     /// contacts of this rank's particles (write), or a slab of all of them in (particle, index)
     /// order (read).
@@ -111,8 +118,9 @@ struct CheckpointState {
     std::int64_t written_by_ranks = 0;
 };
 
-/// `state` with its own copy of the live store's owned particles in `particles` (and
-/// live_particles cleared): for a caller that edits the particles before writing them.
+/// `state` with its own copy of the live store's owned particles in `particles` and of the live
+/// contacts in `contacts` (and the live pointers cleared): for a caller that edits them before
+/// writing them.
 [[nodiscard]] CheckpointState detached(CheckpointState state);
 
 /// Writes `state` collectively to `path` (through `path`.tmp and a rename, so a file under the

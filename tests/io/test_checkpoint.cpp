@@ -33,7 +33,7 @@ struct Counts {
 /// Touching contacts and liquid bridges over all ranks, each once.
 Counts live_counts(const drivers::Simulation& sim)
 {
-    const io::CheckpointState s = sim.checkpoint_state();
+    const io::CheckpointState s = io::detached(sim.checkpoint_state());  // its contacts as records
     std::vector<long> c{0, 0};
     for (const auto& r : s.contacts) {
         c[0] += r.history.touching;

@@ -103,7 +103,7 @@ TEST_CASE("A collective snapshot holds every particle exactly once, in id order,
     CHECK(io::h5::last_write_was_collective());  // MPI-IO collective, not funnelled through one rank
     const testing::RunState state = testing::gather_state(sim);
     const physics::LiquidTally liquid = total_liquid(sim);
-    const auto n_alive = parallel::allreduce(static_cast<long>(sim.checkpoint_state().contacts.size()), parallel::Op::Sum, comm);
+    const auto n_alive = parallel::allreduce(static_cast<long>(io::detached(sim.checkpoint_state()).contacts.size()), parallel::Op::Sum, comm);
     const auto n_touching = parallel::allreduce(static_cast<long>(touching_contacts(sim).size()), parallel::Op::Sum, comm);
 
     if (rank == 0) {
