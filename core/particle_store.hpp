@@ -45,6 +45,13 @@ public:
     std::size_t add_owned(GlobalId id, const Vec3& pos, const Vec3& vel, const Vec3& w, double r,
                           double m, double I, double film_volume = 0.0, std::uint8_t species_index = 0);
 
+    /// Makes room for n particles in every column (add_owned then grows none of them: without
+    /// it, adding particles one by one leaves each column up to twice as long as it needs).
+    void reserve(std::size_t n)
+    {
+        for_each_field(0, [n](const FieldInfo&, auto& column) { column.reserve(n); });
+    }
+
     /// Makes n owned particles of zero fields (to be filled field by field, e.g. by a reader).
     /// \pre there are no ghosts
     void resize_owned(std::size_t n);

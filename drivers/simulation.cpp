@@ -75,6 +75,9 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
             film_fraction.push_back(sp.bridges ? sp.initial_film_fraction : 0.0);
         }
     }
+    std::size_t mine = 0;
+    for (const auto& p : particles) mine += cell_owner_[grid_.cell_of(grid_.wrap(p.x))] == me;
+    store_.reserve(mine);
     for (const auto& p : particles) {
         const Vec3 x = grid_.wrap(p.x);
         if (cell_owner_[grid_.cell_of(x)] != me) continue;
