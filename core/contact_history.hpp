@@ -30,8 +30,8 @@ struct ContactHistory {
 // Moved between ranks as raw bytes: Eigen vectors are three packed doubles.
 static_assert(sizeof(Vec3) == 3 * sizeof(double) && std::is_standard_layout_v<ContactHistory>);
 
-/// History of the contact between a particle and one wall (walls are numbered in case order).
+/// History of the contact between a particle and one wall (walls are numbered in case order;
+/// core/wall_contact_store.hpp keeps them).
 using WallHistory = ContactHistory;
-constexpr int k_max_walls = 6;
 
 }  // namespace wetdem

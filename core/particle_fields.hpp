@@ -14,16 +14,12 @@
 //   check     what a value read from a file must be (FieldCheck; io/checkpoint's value checks)
 // Everything that makes, moves or saves particles reads this list, so adding a field to the
 // store, the halo, migration, checkpoints, snapshots and final.csv is one line here.
-#include "core/contact_history.hpp"
 #include "core/vec3.hpp"
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 
 namespace wetdem {
-
-using WallHistorySet = std::array<WallHistory, k_max_walls>;  ///< one history per wall, in wall order
 
 /// Largest number of particle species ([[species]] tables); the `species` field holds 0 .. k_max_species - 1.
 inline constexpr std::size_t k_max_species = 64;
@@ -42,7 +38,7 @@ enum FieldPolicy : std::uint32_t {
 };
 
 /// What a value read from a file must be (besides finite, which every value must be).
-enum class FieldCheck { finite, positive, non_negative, wall_histories, species_index };
+enum class FieldCheck { finite, positive, non_negative, species_index };
 
 // clang-format off
 #define WETDEM_PARTICLE_FIELDS(X) \
@@ -56,11 +52,12 @@ enum class FieldCheck { finite, positive, non_negative, wall_histories, species_
     X(double,          inertia,       "inertia",           "kg m^2",  on_ghost_create | on_migrate | in_checkpoint,                                  "",          positive)           \
     X(std::uint8_t,    species,       "species",           "",        on_ghost_create | on_migrate | in_checkpoint | in_snapshot | with_species_only, "species", species_index) \
     X(double,          film,          "film",              "m^3",     on_ghost_create | on_ghost_update | on_migrate | in_checkpoint | in_snapshot,  "film",      non_negative)       \
-    X(WallHistorySet,  wall_history,  "wall_history",      "",        on_migrate | in_checkpoint,                                                    "",          wall_histories)     \
     X(Vec3,            force,         "force",             "N",       in_checkpoint | in_snapshot,                                                   "",          finite)             \
     X(Vec3,            torque,        "torque",            "N m",     in_checkpoint,                                                                 "",          finite)             \
     X(Vec3,            x_at_build,    "x_at_build",        "m",       in_checkpoint,                                                                 "",          finite)
 // clang-format on
+// The particles' histories with the walls are not fields: they live beside the wall candidates
+// (core/wall_contact_store.hpp), migrate as records and are checkpointed from there.
 // species is the index of the particle's [[species]] table (0 for a case without them); the pair
 // and wall parameters are looked up by it (physics/species_pairs.hpp).
 // force and torque are recomputed every step on owned particles; a checkpoint keeps them because

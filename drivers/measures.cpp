@@ -37,7 +37,7 @@ std::int64_t total_contacts(const Simulation& sim)
 
 physics::LiquidTally total_liquid(const Simulation& sim)
 {
-    physics::LiquidTally t = physics::tally_liquid(sim.particles(), sim.neighbor_list(), histories(sim));
+    physics::LiquidTally t = physics::tally_liquid(sim.particles(), sim.neighbor_list(), histories(sim), sim.wall_contacts());
     if (!sim.meshes().empty()) {
         for (const double v : mesh_bridge_liquid(sim)) t.wall_bridges += v;
         t.wall_bridge_count += physics::count_mesh_bridges(sim.mesh_contacts());
@@ -107,7 +107,7 @@ double mean_bridge_force(const Simulation& sim)
 
 physics::ParticleLiquid liquid_per_particle(const Simulation& sim)
 {
-    physics::ParticleLiquid out = physics::liquid_per_particle(sim.particles(), sim.neighbor_list(), histories(sim));
+    physics::ParticleLiquid out = physics::liquid_per_particle(sim.particles(), sim.neighbor_list(), histories(sim), sim.wall_contacts());
     if (!sim.meshes().empty()) {  // a mesh wall bridge is all the particle's, as an analytic wall's
         const std::vector<double> mesh = mesh_bridge_liquid(sim);
         for (std::size_t i = 0; i < mesh.size(); ++i) {

@@ -209,7 +209,7 @@ void Simulation::compute_forces()
             timer_.mark(Phase::Pairs);
             physics::gather_pair_forces(store_, list_, pair_results_);
             timer_.mark(Phase::Gather);
-            physics::add_wall_forces<Law>(store_, walls_, wall_candidates_, model.wall, dt_, wall_batch_);
+            physics::add_wall_forces<Law>(store_, walls_, wall_contacts_, model.wall, dt_, wall_batch_);
             if (!meshes_.empty()) physics::add_mesh_wall_forces<Law>(store_, meshes_, mesh_contacts_, model.mesh, time(), dt_);
             timer_.mark(Phase::Walls);
         },
@@ -219,8 +219,10 @@ void Simulation::compute_forces()
 void Simulation::rebuild(bool repartition)
 {
     ++rebuilds_;
-    // 1. keep the history of every engaged contact, keyed by its ids
+    // 1. keep the history of every engaged contact, keyed by its ids (a wall contact: by the
+    //    particle's id and the wall)
     contacts_.save_engaged(store_, list_);
+    wall_contacts_.save_engaged(store_);
 
     // 2. new owners: a new cut when asked, then every particle to the owner of its cell
     if (repartition) {
@@ -233,12 +235,14 @@ void Simulation::rebuild(bool repartition)
     std::vector<int> dest(store_.num_owned());
     for (std::size_t i = 0; i < store_.num_owned(); ++i) dest[i] = cell_owner_[grid_.cell_of(store_.x[i])];
 
-    // 3. migrate, each particle with the histories of its engaged contacts, and its mesh slots
+    // 3. migrate, each particle with the histories of its engaged contacts (with particles and
+    //    with walls), and its mesh slots
     carried_mesh_slots_ = send_mesh_slots(dest);
     store_.clear_ghosts();
-    const auto sent = static_cast<std::int64_t>(parallel::migrate_with_records<HistoryRecord>(
-        store_, dest, on_migrate, comm_, [this](std::size_t i) { return contacts_.records_of(i, list_); },
-        [this](std::size_t, const std::vector<HistoryRecord>& arrived) { contacts_.adopt(arrived); }));
+    const auto sent = static_cast<std::int64_t>(parallel::migrate_with_records<HistoryRecord, WallHistoryRecord>(
+        store_, dest, on_migrate, comm_,
+        [this](std::size_t i) { return std::make_tuple(contacts_.records_of(i, list_), wall_contacts_.records_of(i, store_)); },
+        [this](std::size_t, const auto& arrived) { adopt_records(arrived); }));
     migrations_ += sent;
     if (repartition) rebalance_migrations_ += sent;
     arrange_after_migration();
@@ -283,10 +287,16 @@ void Simulation::arrange_after_migration()
     if (liquid_ && lost_bridges != 0)
         throw std::logic_error("rebuild at step " + std::to_string(step_) + ": " + std::to_string(lost_bridges) +
                                " liquid bridges left the neighbour list before rupturing");
-    physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, wall_candidates_);  // valid while moved < skin/2
+    physics::find_wall_candidates(store_, walls_, spec_.neighbor.skin, owned_index_, wall_contacts_);  // valid while moved < skin/2
     bin_meshes(std::move(carried_mesh_slots_));
     carried_mesh_slots_.clear();
     mesh_bin_moved_ = 0.0;
+}
+
+void Simulation::adopt_records(const std::tuple<std::vector<HistoryRecord>, std::vector<WallHistoryRecord>>& arrived)
+{
+    contacts_.adopt(std::get<0>(arrived));
+    wall_contacts_.adopt(std::get<1>(arrived));
 }
 
 std::vector<physics::MeshSlotRecord> Simulation::send_mesh_slots(const std::vector<int>& dest)
@@ -308,7 +318,8 @@ std::optional<std::string> Simulation::audit()
 {
     timer_.restart();
     auto result = parallel::audit_particles(store_, census_, step_, comm_);
-    if (!result && liquid_) result = parallel::audit_bridges(store_, list_, contacts_.histories(), halo_, step_, comm_);
+    if (!result && liquid_)
+        result = parallel::audit_bridges(store_, list_, contacts_.histories(), wall_contacts_, halo_, step_, comm_);
     if (!result && liquid_) {
         const double drift = liquid_drift(total_liquid(*this));
         if (!(std::abs(drift) <= k_max_liquid_drift)) {
@@ -346,7 +357,7 @@ void Simulation::liquid_events()
     physics::apply_local_liquid_events(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
     reconcile_bridges();
     physics::resolve_bridges(store_, list_, events_, *liquid_, contacts_.histories(), liquid_step_);
-    if (wall_bridges_ && spec_.liquid.wall_bridges) physics::apply_wall_bridges(store_, walls_, wall_bridges_species_);
+    if (wall_bridges_ && spec_.liquid.wall_bridges) physics::apply_wall_bridges(store_, walls_, wall_contacts_, wall_bridges_species_);
     if (wall_bridges_ && !meshes_.empty()) physics::apply_mesh_wall_bridges(store_, meshes_, mesh_contacts_, wall_bridges_species_, time());
     timer_.mark(Phase::Liquid);
 }

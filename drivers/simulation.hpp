@@ -16,6 +16,7 @@
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
 #include "core/phase_timer.hpp"
+#include "core/wall_contact_store.hpp"
 #include "drivers/contact_model.hpp"
 #include "drivers/scenario.hpp"
 #include "io/case_spec.hpp"
@@ -38,6 +39,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -122,6 +124,9 @@ public:
     [[nodiscard]] std::size_t halo_bytes_per_step() const noexcept { return halo_.bytes_per_update(); }
     /// The analytic walls, in case order.
     [[nodiscard]] const std::vector<physics::Wall>& walls() const noexcept { return walls_; }
+    /// The histories of the owned particles' contacts with the analytic walls (those that may
+    /// touch or hold a bridge), by particle, then wall.
+    [[nodiscard]] const WallContactStore& wall_contacts() const noexcept { return wall_contacts_; }
     /// The mesh walls ([[mesh]] tables), in case order; mesh_pose(m.motion, time()) places them.
     [[nodiscard]] const std::vector<physics::MeshWall>& meshes() const noexcept { return meshes_; }
     /// The contact slots (histories, mesh wall bridges) of the owned particles near a mesh.
@@ -160,7 +165,7 @@ public:
 
     /// What a checkpoint holds of this rank: owned particles (with force, torque and positions
     /// at the last list build), every contact that is touching or bridged whose lower-gid
-    /// particle is owned (each once over the ranks), step, initial liquid, drum angle and speed,
+    /// particle is owned (each once over the ranks), the engaged wall contacts, step, initial liquid, drum angle and speed,
     /// the run's migration and audit counts and its initial census. The case fields are left to
     /// the caller. Collective (the migration totals).
     [[nodiscard]] io::CheckpointState checkpoint_state() const;
@@ -178,6 +183,8 @@ private:
     void restore(const io::CheckpointState& state);
     void restore_mesh_contacts(const io::CheckpointState& state);
     void rebuild(bool repartition);
+    /// The histories that arrived with a migrated particle: its contacts with particles, then walls.
+    void adopt_records(const std::tuple<std::vector<HistoryRecord>, std::vector<WallHistoryRecord>>& arrived);
     void arrange_after_migration();
     void compute_forces();
     void liquid_events();
@@ -211,7 +218,7 @@ private:
     std::unordered_map<GlobalId, std::uint32_t> owned_index_;
     double liquid_initial_ = 0.0;
     std::vector<physics::Wall> walls_;
-    std::vector<physics::WallCandidate> wall_candidates_;  // (particle, wall) pairs that may touch, from the last rebuild
+    WallContactStore wall_contacts_;  // the (particle, wall) pairs that may touch or are bridged, from the last rebuild
     std::vector<physics::MeshWall> meshes_;
     physics::MeshContacts mesh_contacts_;
     std::vector<physics::MeshSlotRecord> carried_mesh_slots_;  // of the owned particles, during a rebuild

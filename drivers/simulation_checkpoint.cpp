@@ -93,18 +93,25 @@ void Simulation::restore(const io::CheckpointState& state)
     }
 
     // 4. every particle to the owner of its cell at the last build, with every field (its position
-    //    now, the forces of the last step) and its contacts; then the second half of a rebuild,
-    //    from the build positions
+    //    now, the forces of the last step) and its contacts with particles and with walls (those
+    //    of the slab's particles); then the second half of a rebuild, from the build positions
+    std::vector<std::vector<WallHistoryRecord>> attached_walls(n);  // per slab particle, its engaged wall contacts
+    for (const WallHistoryRecord& r : state.wall_contacts)
+        if (const long i = slab_index(r.particle); i >= 0) attached_walls[static_cast<std::size_t>(i)].push_back(r);
     contacts_.clear_saved();
+    wall_contacts_.clear_saved();
     std::vector<int> dest(n);
     for (std::size_t i = 0; i < n; ++i) {
         dest[i] = cell_owner_[grid_.cell_of(in.x_at_build[i])];
-        if (dest[i] == me) contacts_.adopt(attached[i]);
+        if (dest[i] == me) {
+            contacts_.adopt(attached[i]);
+            wall_contacts_.adopt(attached_walls[i]);
+        }
     }
     ++rebuilds_;
-    parallel::migrate_with_records<HistoryRecord>(  // from reader slabs: not counted as migrations
-        store_, dest, in_checkpoint, comm_, [&attached](std::size_t i) { return attached[i]; },
-        [this](std::size_t, const std::vector<HistoryRecord>& arrived) { contacts_.adopt(arrived); });
+    parallel::migrate_with_records<HistoryRecord, WallHistoryRecord>(  // from reader slabs: not counted as migrations
+        store_, dest, in_checkpoint, comm_, [&](std::size_t i) { return std::make_tuple(attached[i], attached_walls[i]); },
+        [this](std::size_t, const auto& arrived) { adopt_records(arrived); });
     std::swap(store_.x, store_.x_at_build);  // the lists, cells and ghosts from the build positions
     arrange_after_migration();
     std::swap(store_.x, store_.x_at_build);  // back: owned positions now and at the build ...
@@ -160,6 +167,7 @@ io::CheckpointState Simulation::checkpoint_state() const
     out.initial_id_checksum = census_.id_checksum;
     out.live_particles = &store_;  // written from the store itself (its owned particles): no copy
     for (const HistoryRecord& r : contacts_.engaged_owned(store_, list_)) out.contacts.push_back({r.key.first, r.key.second, r.history});
+    out.wall_contacts = wall_contacts_.engaged_records(store_);
     out.meshes = static_cast<int>(meshes_.size());
     for (const physics::MeshSlotRecord& r : mesh_contacts_.slot_records(store_))
         out.mesh_contacts.push_back({r.particle, r.index, r.slot.mesh, r.slot.triangle, r.slot.history});

@@ -23,6 +23,7 @@
 #include <regex>
 #include <stdexcept>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 
 #include <fcntl.h>
@@ -96,7 +97,6 @@ struct HistoryColumns {
     }
 };
 
-/// Writes (or reads) the history datasets of a group; `per_row` histories per row (walls: 6).
 /// All `total` rows on rank 0, none elsewhere (data that rank 0 holds for the whole run).
 RowBlock rows_on_root(std::uint64_t total, MPI_Comm comm)
 {
@@ -150,20 +150,16 @@ HistoryColumns read_keyed_histories(hid_t root, const char* name, const RowBlock
     return hist;
 }
 
-// ---- one particle field as datasets, by its type (core/particle_fields.hpp) ----
+// ---- the wall histories: /particles/wall_history, W histories per particle row ----
 
-/// The datasets of a field, relative to /particles, with their trailing shapes (wall histories: a group).
-template <class T>
-std::vector<std::pair<std::string, std::vector<hsize_t>>> field_datasets(const FieldInfo& f, const std::vector<T>& column,
-                                                                         hsize_t walls)
+constexpr const char* k_wall_history_group = "wall_history";
+
+/// The datasets of the wall histories, relative to /particles, with their trailing shapes.
+std::vector<std::pair<std::string, std::vector<hsize_t>>> wall_history_datasets(hsize_t walls)
 {
-    if constexpr (std::is_same_v<T, WallHistorySet>) {
-        const std::string g = std::string(f.name) + "/";
-        return {{g + "tangential_spring", {walls, 3}}, {g + "rolling_spring", {walls, 3}}, {g + "share_first", {walls}},
-                {g + "share_second", {walls}}, {g + "flags", {walls}}};
-    } else {
-        return {{f.name, row_shape(column)}};
-    }
+    const std::string g = std::string(k_wall_history_group) + "/";
+    return {{g + "tangential_spring", {walls, 3}}, {g + "rolling_spring", {walls, 3}}, {g + "share_first", {walls}},
+            {g + "share_second", {walls}}, {g + "flags", {walls}}};
 }
 
 /// `local` (per_record histories for each of this rank's records, in record order) in the id
@@ -184,38 +180,72 @@ HistoryColumns ordered(const KeyOrder& order, HistoryColumns&& local, std::size_
     return out;
 }
 
+/// Writes the history of every owned particle of `particles` with each of the `walls` walls (a
+/// pair of `engaged` takes its history, every other one the clear history of a pair that has
+/// never touched: zeros) as the wall_history datasets of group g, in the id order of `order`.
+/// Collective.
+void write_wall_histories(hid_t g, const ParticleStore& particles, const std::vector<WallHistoryRecord>& engaged,
+                          std::size_t walls, const KeyOrder& order, MPI_Comm comm, h5::H5Status& status)
+{
+    const std::size_t owned = particles.num_owned();
+    std::unordered_map<GlobalId, std::size_t> slot;
+    if (!engaged.empty())
+        for (std::size_t i = 0; i < owned; ++i) slot[particles.gid[i]] = i;
+    HistoryColumns local;
+    local.resize(owned * walls);  // zeros: plain(WallHistory{})
+    for (const WallHistoryRecord& r : engaged) {
+        const auto it = slot.find(r.particle);
+        if (it == slot.end() || r.wall >= walls) {
+            status.fail("the wall contact of particle " + std::to_string(r.particle) + " with wall " + std::to_string(r.wall) +
+                        " names no owned particle or no wall of the case");
+            continue;
+        }
+        local.set(it->second * walls + r.wall, plain(r.history));
+    }
+    h5::Handle w = h5::create_group(g, k_wall_history_group, status);
+    write_histories(w.get(), order.block(), {walls}, ordered(order, std::move(local), walls), comm, status);
+}
+
+/// This rank's rows (block `rows`) of the wall_history datasets of group g: `walls` histories per
+/// particle, in row order. Collective.
+HistoryColumns read_wall_histories(hid_t g, const RowBlock& rows, std::size_t walls, MPI_Comm comm, h5::H5Status& status)
+{
+    h5::Handle w = h5::open_group(g, k_wall_history_group, status);
+    HistoryColumns history;
+    history.resize(rows.count * walls);
+    read_histories(w.get(), rows, {walls}, history, comm, status);
+    return history;
+}
+
+/// The engaged histories (ContactHistory::engaged) of dense wall histories read for the particles
+/// `ids` (row order), by particle then wall; the others are clear in a checkpoint wetdem wrote.
+std::vector<WallHistoryRecord> engaged_wall_histories(const std::vector<GlobalId>& ids, const HistoryColumns& history,
+                                                      std::size_t walls)
+{
+    std::vector<WallHistoryRecord> out;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        for (std::size_t w = 0; w < walls; ++w)
+            if (const WallHistory h = history.get(i * walls + w); h.engaged())
+                out.push_back({ids[i], static_cast<std::uint32_t>(w), h});
+    return out;
+}
+
+// ---- one particle field as a dataset (core/particle_fields.hpp) ----
+
 /// Writes one field of this rank's owned particles (the first `owned` of `column`, in slot order)
-/// as its datasets, in the id order of `order`; only one field's copies exist at a time. Collective.
+/// as its dataset, in the id order of `order`; only one field's copies exist at a time. Collective.
 template <class T>
 void write_ordered_field(hid_t g, const FieldInfo& f, const std::vector<T>& column, std::size_t owned, const KeyOrder& order,
-                         std::size_t walls, MPI_Comm comm, h5::H5Status& status)
+                         MPI_Comm comm, h5::H5Status& status)
 {
-    const RowBlock& rows = order.block();
-    if constexpr (std::is_same_v<T, WallHistorySet>) {
-        h5::Handle w = h5::create_group(g, f.name, status);
-        HistoryColumns local;
-        local.resize(owned * walls);
-        for (std::size_t i = 0; i < owned; ++i)
-            for (std::size_t j = 0; j < walls; ++j) local.set(i * walls + j, plain(column[i][j]));
-        write_histories(w.get(), rows, {walls}, ordered(order, std::move(local), walls), comm, status);
-    } else {
-        h5::write_rows(g, f.name, rows, row_shape(column), ordered_values(order, column, owned).data(), f.unit, comm, status);
-    }
+    h5::write_rows(g, f.name, order.block(), row_shape(column), ordered_values(order, column, owned).data(), f.unit, comm, status);
 }
 
 /// Reads one field's rows of this rank (block `rows`, column already sized) from group g. Collective.
 template <class T>
-void read_field(hid_t g, const FieldInfo& f, std::vector<T>& column, const RowBlock& rows, std::size_t walls, MPI_Comm comm,
-                h5::H5Status& status)
+void read_field(hid_t g, const FieldInfo& f, std::vector<T>& column, const RowBlock& rows, MPI_Comm comm, h5::H5Status& status)
 {
-    if constexpr (std::is_same_v<T, WallHistorySet>) {
-        h5::Handle w = h5::open_group(g, f.name, status);
-        HistoryColumns history;
-        history.resize(column.size() * walls);
-        read_histories(w.get(), rows, {walls}, history, comm, status);
-        for (std::size_t i = 0; i < column.size(); ++i)
-            for (std::size_t j = 0; j < walls; ++j) column[i][j] = history.get(i * walls + j);
-    } else if constexpr (std::is_same_v<T, Vec3>) {
+    if constexpr (std::is_same_v<T, Vec3>) {
         std::vector<double> values(3 * column.size());
         h5::read_rows(g, f.name, rows, row_shape(column), values.data(), comm, status);
         for (std::size_t i = 0; i < column.size(); ++i) column[i] = Vec3(values[3 * i], values[3 * i + 1], values[3 * i + 2]);
@@ -261,9 +291,9 @@ std::vector<Expected> expected_datasets(hsize_t walls)
     std::vector<Expected> out;
     const ParticleStore no_particles;
     no_particles.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
-        for (auto& [name, tail] : field_datasets(f, column, walls))
-            out.push_back({"particles/" + name, tail, false, (f.policies & with_species_only) != 0});
+        out.push_back({std::string("particles/") + f.name, row_shape(column), false, (f.policies & with_species_only) != 0});
     });
+    for (auto& [name, tail] : wall_history_datasets(walls)) out.push_back({"particles/" + name, tail, false});
     for (auto [name, tail] : {std::pair<const char*, std::vector<hsize_t>>{"ids", {2}}, {"tangential_spring", {3}},
                               {"rolling_spring", {3}}, {"share_first", {}}, {"share_second", {}}, {"flags", {}}})
         out.push_back({std::string("contacts/") + name, tail, true});
@@ -306,7 +336,7 @@ std::string validate(const std::string& path)
     if (!n || !m) return "attribute 'particles' or 'contacts' is missing";
     if (*n == 0) return "holds no particles";
     const std::int64_t walls = *h5::read_int_attribute(root, "walls");
-    if (walls < 0 || walls > k_max_walls) return "attribute 'walls' is out of range";
+    if (walls < 0) return "attribute 'walls' is out of range";
     if (const auto meshes = h5::read_int_attribute(root, "meshes")) {
         const auto k = h5::read_uint_attribute(root, "mesh_contacts");
         if (*meshes < 0 || !k) return "attribute 'meshes' is out of range or 'mesh_contacts' is missing";
@@ -340,15 +370,15 @@ std::string bad_history(const ContactHistory& h)
 }
 
 /// The first problem of one field value of a particle ("" when it is fine): FieldInfo::check.
-std::string bad_value(const FieldInfo&, GlobalId, std::size_t) { return ""; }  // ids: checked for order
-std::string bad_value(const FieldInfo&, std::uint8_t, std::size_t) { return ""; }  // species: checked against the case
+std::string bad_value(const FieldInfo&, GlobalId) { return ""; }  // ids: checked for order
+std::string bad_value(const FieldInfo&, std::uint8_t) { return ""; }  // species: checked against the case
 
-std::string bad_value(const FieldInfo& f, const Vec3& value, std::size_t)
+std::string bad_value(const FieldInfo& f, const Vec3& value)
 {
     return value.allFinite() ? "" : std::string("a non-finite ") + f.name;
 }
 
-std::string bad_value(const FieldInfo& f, double value, std::size_t)
+std::string bad_value(const FieldInfo& f, double value)
 {
     char text[96];
     if (!std::isfinite(value)) std::snprintf(text, sizeof text, "a non-finite %s", f.name);
@@ -358,18 +388,14 @@ std::string bad_value(const FieldInfo& f, double value, std::size_t)
     return text;
 }
 
-std::string bad_value(const FieldInfo&, const WallHistorySet& histories, std::size_t walls)
+/// The values read by this rank (its slabs pb, cb of the id order; `wall_histories` the slab's
+/// rows of the wall histories): particle ids strictly ascending across all ranks, finite vectors,
+/// physical sizes, canonical contacts in ascending order, sane histories. The first problem of
+/// this rank goes to `status`. Collective.
+void check_values(const CheckpointState& state, const HistoryColumns& wall_histories, const RowBlock& pb, const RowBlock& cb,
+                  MPI_Comm comm, h5::H5Status& status)
 {
-    for (std::size_t w = 0; w < walls; ++w)
-        if (const std::string bad = bad_history(histories[w]); !bad.empty()) return bad + " with wall " + std::to_string(w);
-    return "";
-}
-
-/// The values read by this rank (its slabs pb, cb of the id order): particle ids strictly ascending
-/// across all ranks, finite vectors, physical sizes, canonical contacts in ascending order, sane
-/// histories. The first problem of this rank goes to `status`. Collective.
-void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlock& cb, MPI_Comm comm, h5::H5Status& status)
-{
+    const auto walls = static_cast<std::size_t>(state.walls);
     const CheckpointParticles& s = state.particles;
     const std::size_t n = s.size(), m = state.contacts.size();
     const auto particle = [&](std::size_t i) { return "particle " + std::to_string(s.gid[i]) + " (row " + std::to_string(i + pb.offset) + ")"; };
@@ -377,9 +403,11 @@ void check_values(const CheckpointState& state, const RowBlock& pb, const RowBlo
         if (i > 0 && !(s.gid[i - 1] < s.gid[i])) status.fail("particle ids are not strictly ascending at row " + std::to_string(i + pb.offset));
         s.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
             if (!status.ok()) return;
-            if (const std::string bad = bad_value(f, column[i], static_cast<std::size_t>(state.walls)); !bad.empty())
-                status.fail(particle(i) + " has " + bad);
+            if (const std::string bad = bad_value(f, column[i]); !bad.empty()) status.fail(particle(i) + " has " + bad);
         });
+        for (std::size_t w = 0; w < walls && status.ok(); ++w)
+            if (const std::string bad = bad_history(wall_histories.get(i * walls + w)); !bad.empty())
+                status.fail(particle(i) + " has " + bad + " with wall " + std::to_string(w));
     }
     for (std::size_t k = 0; k < m && status.ok(); ++k) {
         const ContactRecord& c = state.contacts[k];
@@ -450,7 +478,7 @@ CheckpointState detached(CheckpointState state)
 
 void write_checkpoint(const std::string& path, const CheckpointState& state, MPI_Comm comm)
 {
-    if (state.walls < 0 || state.walls > k_max_walls)
+    if (state.walls < 0)
         throw std::invalid_argument("write_checkpoint: walls = " + std::to_string(state.walls) + " is out of range");
     const auto walls = static_cast<std::size_t>(state.walls);
     const ParticleStore& particles = state.live_particles ? *state.live_particles : state.particles;
@@ -474,8 +502,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
     const std::string context = "checkpoint '" + path + "'";
     h5::H5Status status;
     const std::uint64_t size_bound =
-        pb.total * (sizeof(std::uint64_t) + ParticleStore::bytes_per_particle(in_checkpoint) -
-                    (k_max_walls - walls) * sizeof(WallHistory)) +
+        pb.total * (sizeof(std::uint64_t) + ParticleStore::bytes_per_particle(in_checkpoint) + walls * sizeof(WallHistory)) +
         cb.total * (2 * sizeof(std::uint64_t) + sizeof(PlainHistory)) + mb.total * (4 * sizeof(std::uint64_t) + sizeof(PlainHistory)) +
         (state.map_sums.size() + state.angle_series.size()) * sizeof(double) + state.case_text.size() +
         state.case_dir.size() + join_lines(state.overrides).size() + join_lines(state.run_commits).size() +
@@ -515,8 +542,9 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         h5::Handle g = h5::create_group(root, "particles", status);
         particles.for_each_field(in_checkpoint, [&](const FieldInfo& f, const auto& column) {
             if ((f.policies & with_species_only) != 0 && !state.with_species) return;
-            write_ordered_field(g.get(), f, column, owned, p, walls, comm, status);
+            write_ordered_field(g.get(), f, column, owned, p, comm, status);
         });
+        write_wall_histories(g.get(), particles, state.wall_contacts, walls, p, comm, status);
     }
     {
         std::vector<std::uint64_t> ids(2 * state.contacts.size());
@@ -617,6 +645,8 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     const auto m = static_cast<std::size_t>(cb.count);
     CheckpointParticles& s = state.particles;
     s.resize_owned(n);
+    const auto walls = static_cast<std::size_t>(state.walls);
+    HistoryColumns wall_histories;  // dense, the slab's rows: checked, then only the engaged ones kept
     {
         h5::Handle g = h5::open_group(root, "particles", status);
         s.for_each_field(in_checkpoint, [&](const FieldInfo& f, auto& column) {
@@ -624,8 +654,9 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
                 state.with_species = h5::exists(g.get(), f.name);
                 if (!state.with_species) return;  // zeros: species 0
             }
-            read_field(g.get(), f, column, pb, static_cast<std::size_t>(state.walls), comm, status);
+            read_field(g.get(), f, column, pb, comm, status);
         });
+        wall_histories = read_wall_histories(g.get(), pb, walls, comm, status);
     }
     {
         std::vector<std::uint64_t> ids;
@@ -665,8 +696,9 @@ CheckpointState read_checkpoint(const std::string& path, MPI_Comm comm)
     }
     status.check(file.close(), "closing the file");
 
-    check_values(state, pb, cb, comm, status);  // collective: on every rank, whatever its status
+    check_values(state, wall_histories, pb, cb, comm, status);  // collective: on every rank, whatever its status
     status.agree_input(comm, context);
+    state.wall_contacts = engaged_wall_histories(s.gid, wall_histories, walls);
     if (!(state.dt > 0.0 && std::isfinite(state.dt))) throw CaseError(context + ": time step dt must be a finite number > 0");
     if (state.step < 0) throw CaseError(context + ": attribute 'step' is negative (" + std::to_string(state.step) + ")");
     if (!(std::isfinite(state.liquid_initial) && state.liquid_initial >= 0.0))

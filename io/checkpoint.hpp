@@ -15,9 +15,11 @@
 //      initial_id_checksum (census at the run's start); these five are optional (older files)
 //   /particles/<name>: one dataset per field of core/particle_fields.hpp with the in_checkpoint
 //      policy, named as there, with its unit: id (N) uint64 ascending; position velocity
-//      angular_velocity force torque x_at_build (N, 3); radius mass inertia film (N);
-//      wall_history/{tangential_spring, rolling_spring} (N, W, 3), {share_first, share_second}
-//      (N, W), flags (N, W) uint8; species (N) uint8 only in a run with [[species]] tables
+//      angular_velocity force torque x_at_build (N, 3); radius mass inertia film (N); species (N)
+//      uint8 only in a run with [[species]] tables; and the history of every particle with every
+//      wall of the case (dense, though a run keeps only the engaged ones, core/wall_contact_store.hpp:
+//      every other one is clear, all zeros): wall_history/{tangential_spring, rolling_spring}
+//      (N, W, 3), {share_first, share_second} (N, W), flags (N, W) uint8
 //   /contacts/ids (M, 2) uint64 (lower id first, sorted), tangential_spring rolling_spring
 //      (M, 3), share_first share_second (M), flags (M) uint8
 //   flags: bit 0 touching, bit 1 wet, bit 2 formed_dry (ContactHistory).
@@ -34,6 +36,7 @@
 // the same steps as the uninterrupted one.
 #include "core/contact_history.hpp"
 #include "core/particle_store.hpp"
+#include "core/wall_contact_store.hpp"
 #include "io/case_spec.hpp"
 #include "io/errors.hpp"
 
@@ -77,7 +80,7 @@ struct CheckpointState {
     /// Commits (build_commit_label) of the binaries that advanced the run so far, oldest first;
     /// absent in checkpoints written before provenance was recorded (then empty).
     std::vector<std::string> run_commits;
-    int walls = k_max_walls;          ///< walls of the case: wall histories are stored for these only
+    int walls = 0;                    ///< walls of the case: wall histories are stored for these only
     /// The case has [[species]] tables: /particles/species (uint8, the species index) is written;
     /// read: whether the file has it (without it every particle is species 0).
     bool with_species = false;
@@ -87,6 +90,10 @@ struct CheckpointState {
     /// outlive the write).
     const ParticleStore* live_particles = nullptr;
     std::vector<ContactRecord> contacts;
+    /// The engaged contacts (ContactHistory::engaged) of this rank's particles with the walls
+    /// (write: of its owned particles, any order; read: of its slab's particles, by particle then
+    /// wall). Every other (particle, wall) history is clear.
+    std::vector<WallHistoryRecord> wall_contacts;
     /// Mesh walls of the case (0: none; then the file has no mesh contacts) and the mesh
     /// contacts of this rank's particles (write), or a slab of all of them in (particle, index)
     /// order (read).

@@ -15,8 +15,8 @@
 
 namespace wetdem::io {
 
-/// Whether a field's values are plain (one dataset of rows: ids, numbers, vectors), unlike the
-/// wall histories, which checkpoints write as a group of datasets.
+/// Whether a field's values are plain (one dataset of rows: ids, numbers, vectors): the types
+/// that ordered_values and the snapshots handle.
 template <class T>
 inline constexpr bool is_plain_field =
     std::is_same_v<T, GlobalId> || std::is_same_v<T, double> || std::is_same_v<T, Vec3> || std::is_same_v<T, std::uint8_t>;

@@ -142,8 +142,8 @@ std::optional<std::string> audit_particles(const ParticleStore& store, const Par
 }
 
 std::optional<std::string> audit_bridges(const ParticleStore& store, const NeighborList& list,
-                                         const std::vector<ContactHistory>& history, const Halo& halo,
-                                         std::int64_t step, MPI_Comm comm)
+                                         const std::vector<ContactHistory>& history, const WallContactStore& walls,
+                                         const Halo& halo, std::int64_t step, MPI_Comm comm)
 {
     const int me = rank(comm);
     const std::string where = " (rank " + std::to_string(me) + ")";
@@ -158,14 +158,16 @@ std::optional<std::string> audit_bridges(const ParticleStore& store, const Neigh
                 return at_step(step) + "particle " + std::to_string(id) + " has " + bad + " film volume (" +
                        volume_text(store.film[i]) + " m^3)" + where;
             });
-        for (std::size_t w = 0; w < store.wall_history[i].size(); ++w) {
-            const ContactHistory& h = store.wall_history[i][w];
-            if (const char* bad = h.wet ? bad_volume(h.share_first) : nullptr)
-                finding.offer({id, Finding::k_none - 1 - w}, [&] {
-                    return at_step(step) + "particle " + std::to_string(id) + " has " + bad + " share (" +
-                           volume_text(h.share_first) + " m^3) of its bridge with wall " + std::to_string(w) + where;
-                });
-        }
+    }
+    for (std::size_t k = 0; k < walls.candidates().size(); ++k) {
+        const ContactHistory& h = walls.histories()[k];
+        const GlobalId id = store.gid[walls.candidates()[k].particle];
+        const std::uint32_t w = walls.candidates()[k].wall;
+        if (const char* bad = h.wet ? bad_volume(h.share_first) : nullptr)
+            finding.offer({id, Finding::k_none - 1 - w}, [&] {
+                return at_step(step) + "particle " + std::to_string(id) + " has " + bad + " share (" +
+                       volume_text(h.share_first) + " m^3) of its bridge with wall " + std::to_string(w) + where;
+            });
     }
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const ContactHistory& h = history[p];

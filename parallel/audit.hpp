@@ -9,6 +9,7 @@
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
+#include "core/wall_contact_store.hpp"
 #include "parallel/halo.hpp"
 
 #include <mpi.h>
@@ -33,13 +34,14 @@ struct ParticleCensus {
                                                          std::int64_t step, MPI_Comm comm);
 
 /// Liquid audit of the listed pairs (history[p] belongs to pair p of `list`, whose ghosts came
-/// from `halo`): films, particle-wall and particle-particle bridge shares of owned particles
+/// from `halo`) and of the wall contacts `walls`: films, particle-wall and particle-particle bridge shares of owned particles
 /// finite and >= 0; then each rank sends its copy (shares, flags) of every bridge to an owned
 /// particle's partner on another rank to that partner's owner, who compares it with its own
 /// copy bit for bit. Returns the failure message (identical on every rank: the lowest pair
 /// wins), or nothing. Collective over comm.
 [[nodiscard]] std::optional<std::string> audit_bridges(const ParticleStore& store, const NeighborList& list,
-                                                       const std::vector<ContactHistory>& history, const Halo& halo,
-                                                       std::int64_t step, MPI_Comm comm);
+                                                       const std::vector<ContactHistory>& history,
+                                                       const WallContactStore& walls, const Halo& halo, std::int64_t step,
+                                                       MPI_Comm comm);
 
 }  // namespace wetdem::parallel

@@ -165,15 +165,14 @@ void resolve_bridges(ParticleStore& s, const NeighborList& list, const std::vect
         }
 }
 
-LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history) noexcept
+LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history,
+                         const WallContactStore& walls) noexcept
 {
     LiquidTally t;
-    for (std::size_t i = 0; i < s.num_owned(); ++i) {
-        t.film += s.film[i];
-        for (const WallHistory& w : s.wall_history[i]) {
-            t.wall_bridges += w.share_first;
-            if (w.wet) ++t.wall_bridge_count;
-        }
+    for (std::size_t i = 0; i < s.num_owned(); ++i) t.film += s.film[i];
+    for (const WallHistory& w : walls.histories()) {  // by particle, then wall
+        t.wall_bridges += w.share_first;
+        if (w.wet) ++t.wall_bridge_count;
     }
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const bool first_owned = !s.is_ghost(list.first[p]);
@@ -184,7 +183,8 @@ LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list, const
     return t;
 }
 
-ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history)
+ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list, const std::vector<ContactHistory>& history,
+                                   const WallContactStore& walls)
 {
     ParticleLiquid out;
     out.liquid.assign(s.film.begin(), s.film.begin() + static_cast<std::ptrdiff_t>(s.num_owned()));
@@ -198,10 +198,12 @@ ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& l
             out.own[i] += e->is_first != 0 ? h.share_first : h.share_second;
             ++out.bridges[i];
         }
-        for (const WallHistory& w : s.wall_history[i]) {
-            out.liquid[i] += w.share_first;
-            out.own[i] += w.share_first;
-        }
+    }
+    // after its particle-particle bridges, each particle's wall bridges in wall order
+    for (std::size_t k = 0; k < walls.candidates().size(); ++k) {
+        const std::uint32_t i = walls.candidates()[k].particle;
+        out.liquid[i] += walls.histories()[k].share_first;
+        out.own[i] += walls.histories()[k].share_first;
     }
     return out;
 }

@@ -23,6 +23,7 @@
 #include "core/contact_history.hpp"
 #include "core/neighbor_list.hpp"
 #include "core/particle_store.hpp"
+#include "core/wall_contact_store.hpp"
 #include "physics/liquid_bridge.hpp"
 #include "physics/pair_forces.hpp"
 
@@ -119,7 +120,7 @@ struct LiquidTally {
     [[nodiscard]] double total() const noexcept { return film + bridges + wall_bridges; }
 };
 [[nodiscard]] LiquidTally tally_liquid(const ParticleStore& s, const NeighborList& list,
-                                       const std::vector<ContactHistory>& history) noexcept;
+                                       const std::vector<ContactHistory>& history, const WallContactStore& walls) noexcept;
 
 /// Liquid held by each owned particle, the observable of the reference paper's Fig. 7D: its film
 /// plus half of each of its particle-particle bridges plus the whole of its wall bridges, m^3
@@ -133,6 +134,6 @@ struct ParticleLiquid {
     std::vector<double> own;
 };
 [[nodiscard]] ParticleLiquid liquid_per_particle(const ParticleStore& s, const NeighborList& list,
-                                                 const std::vector<ContactHistory>& history);
+                                                 const std::vector<ContactHistory>& history, const WallContactStore& walls);
 
 }  // namespace wetdem::physics

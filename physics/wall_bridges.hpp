@@ -8,9 +8,12 @@
 //                          radius: r for a plane), i.e. f_max = 4 pi r sigma cos(theta) on a plane
 //   rupture at S > S_c(V_b): all of V_b returns to the particle's film.
 // Bridges with walls take no part in the C_D redistribution of particle-particle ruptures.
-// Applied by each particle's owner after the particle-particle events, walls in their fixed
-// order. History: WallHistory::share_first (V_b), wet, formed_dry. Units: SI.
+// Applied by each particle's owner after the particle-particle events, to the wall candidates
+// (core/wall_contact_store.hpp: every pair that may touch or holds a bridge; any other pair has
+// no bridge and cannot form one), by particle, then wall in the walls' fixed order. History:
+// WallHistory::share_first (V_b), wet, formed_dry. Units: SI.
 #include "core/particle_store.hpp"
+#include "core/wall_contact_store.hpp"
 #include "physics/liquid_bridge.hpp"
 #include "physics/walls.hpp"
 
@@ -68,13 +71,14 @@ inline void step_wall_bridge(ParticleStore& s, std::size_t i, WallHistory& h, bo
     }
 }
 
-/// Adds the capillary forces of existing wall bridges, ruptures and forms wall bridges.
-/// \pre contact forces of this step already summed (WallHistory::touching is current)
-void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls, const WallBridgeParams& params) noexcept;
+/// Adds the capillary forces of existing wall bridges, ruptures and forms wall bridges, for the
+/// candidates of `contacts`. \pre contact forces of this step already summed (WallHistory::touching is current)
+void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls, WallContactStore& contacts,
+                        const WallBridgeParams& params) noexcept;
 
 /// The same with the parameters of each particle's species (per_species[k]: species k's, its
 /// contact angle; a species without bridges has no film, so it forms none).
-void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls,
+void apply_wall_bridges(ParticleStore& s, const std::vector<Wall>& walls, WallContactStore& contacts,
                         const std::vector<WallBridgeParams>& per_species) noexcept;
 
 }  // namespace wetdem::physics

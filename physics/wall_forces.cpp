@@ -2,17 +2,23 @@
 
 namespace wetdem::physics {
 
-void find_wall_candidates(ParticleStore& s, const std::vector<Wall>& walls, double margin,
-                          std::vector<WallCandidate>& out)
+void find_wall_candidates(const ParticleStore& s, const std::vector<Wall>& walls, double margin,
+                          const std::unordered_map<GlobalId, std::uint32_t>& owned, WallContactStore& contacts)
 {
-    if (walls.size() > static_cast<std::size_t>(k_max_walls))
-        throw std::length_error("find_wall_candidates: more walls than k_max_walls");
-    out.clear();
+    std::vector<WallCandidate> near;
     for (std::size_t i = 0; i < s.num_owned(); ++i)
-        for (std::size_t w = 0; w < walls.size(); ++w) {
-            if (clear_of_wall(walls[w], s.x[i], s.radius[i] + margin)) open_wall_contact(s.wall_history[i][w]);
-            else out.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
-        }
+        for (std::size_t w = 0; w < walls.size(); ++w)
+            if (!clear_of_wall(walls[w], s.x[i], s.radius[i] + margin))
+                near.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
+    contacts.take_back(s, std::move(near), owned);
+}
+
+void refresh_wall_candidates(const ParticleStore& s, const std::vector<Wall>& walls, double margin, WallContactStore& contacts)
+{
+    contacts.save_engaged(s);
+    std::unordered_map<GlobalId, std::uint32_t> owned;
+    for (std::size_t i = 0; i < s.num_owned(); ++i) owned[s.gid[i]] = static_cast<std::uint32_t>(i);
+    find_wall_candidates(s, walls, margin, owned, contacts);
 }
 
 }  // namespace wetdem::physics

@@ -11,7 +11,6 @@ TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every 
 {
     ParticleStore store;
     store.add_owned(42, Vec3(1, 2, 3), Vec3(4, 5, 6), Vec3(7, 8, 9), 0.5, 2.0, 0.2, 1e-9);
-    store.wall_history[0][2].tangential_spring = Vec3(1e-6, 0, 0);
     std::vector<std::byte> buf;
     store.pack(0, on_migrate, buf);
     REQUIRE(buf.size() == ParticleStore::bytes_per_particle(on_migrate));
@@ -25,7 +24,6 @@ TEST_CASE("Packing a particle and unpacking it into a new slot reproduces every 
     CHECK(other.x[1] == Vec3(1, 2, 3));
     CHECK(other.omega[1] == Vec3(7, 8, 9));
     CHECK(other.film[1] == 1e-9);
-    CHECK(other.wall_history[1][2].tangential_spring == Vec3(1e-6, 0, 0));
 }
 
 TEST_CASE("Compacting and permuting owned particles keeps each particle's fields together", "[core]")
@@ -49,7 +47,7 @@ TEST_CASE("Permuting owned particles in place follows every cycle of the order, 
     ParticleStore store;
     for (std::size_t k = 0; k < order.size(); ++k) {
         store.add_owned(100 + k, Vec3(double(k), 0, 0), Vec3::Zero(), Vec3::Zero(), 1.0 + double(k), 1.0, 1.0);
-        store.wall_history[k][1].share_first = double(k);
+        store.film[k] = double(k);
     }
     store.permute_owned(order);
     for (std::size_t k = 0; k < order.size(); ++k) {
@@ -57,7 +55,7 @@ TEST_CASE("Permuting owned particles in place follows every cycle of the order, 
         CHECK(store.gid[k] == 100 + order[k]);
         CHECK(store.x[k].x() == double(order[k]));
         CHECK(store.radius[k] == 1.0 + double(order[k]));
-        CHECK(store.wall_history[k][1].share_first == double(order[k]));
+        CHECK(store.film[k] == double(order[k]));
     }
     CHECK_THROWS_AS(store.permute_owned({1, 1, 0, 3, 4, 5, 6, 7}), std::logic_error);
     CHECK_THROWS_AS(store.permute_owned({8, 0, 1, 2, 3, 4, 5, 6}), std::logic_error);
@@ -85,5 +83,4 @@ TEST_CASE("A new particle slot starts with every field zero", "[core]")
     CHECK(store.force[1] == Vec3::Zero());
     CHECK(store.x_at_build[1] == Vec3::Zero());
     CHECK(store.film[1] == 0.0);
-    CHECK(store.wall_history[1][0].bridge_volume() == 0.0);
 }

@@ -70,8 +70,12 @@ std::string compare_checkpoints(const io::CheckpointState& a, const io::Checkpoi
         if (!same_bits(&p.film[i], &q.film[i], sizeof(double)) || p.radius[i] != q.radius[i] || p.mass[i] != q.mass[i] ||
             p.inertia[i] != q.inertia[i])
             return at + "film, radius, mass or inertia";
-        for (int w = 0; w < k_max_walls; ++w)
-            if (!same(p.wall_history[i][w], q.wall_history[i][w])) return at + "wall history " + std::to_string(w);
+    }
+    if (a.wall_contacts.size() != b.wall_contacts.size()) return "wall contacts of the slab";
+    for (std::size_t k = 0; k < a.wall_contacts.size(); ++k) {
+        const WallHistoryRecord &x = a.wall_contacts[k], &y = b.wall_contacts[k];
+        if (x.particle != y.particle || x.wall != y.wall || !same(x.history, y.history))
+            return "particle " + std::to_string(x.particle) + ": wall history " + std::to_string(x.wall);
     }
     for (std::size_t k = 0; k < a.contacts.size(); ++k)
         if (a.contacts[k].first != b.contacts[k].first || a.contacts[k].second != b.contacts[k].second ||

@@ -6,6 +6,7 @@
 #include "core/integrator.hpp"
 #include "core/particle_store.hpp"
 #include "core/solid_sphere.hpp"
+#include "core/wall_contact_store.hpp"
 #include "physics/contact_law.hpp"
 #include "physics/material.hpp"
 #include "physics/wall_forces.hpp"
@@ -52,6 +53,7 @@ struct MiniSim {
     Vec3 gravity = Vec3::Zero();
     double dt = k_dt;
     ContactHistory pair_history{};
+    WallContactStore wall_contacts;  ///< the sphere(s)' histories with the walls
     ContactForce pair_force{};  ///< result of the last pair evaluation (zero when apart)
     double pair_overlap = 0.0;  ///< overlap of the pair at the last force evaluation, m
 
@@ -81,7 +83,7 @@ struct MiniSim {
                 pair_history = ContactHistory{};
             }
         }
-        if (!walls.empty()) add_wall_forces<Law>(store, walls, wall_params, dt);
+        if (!walls.empty()) add_wall_forces<Law>(store, walls, wall_contacts, wall_params, dt);
     }
 
     void step()

@@ -93,11 +93,11 @@ RollingRun roll(MiniSim<Law>& sim, double mu_r, double t1, double t2)
     double v1 = 0.0;
     for (long k = 1; k <= n2; ++k) {
         sim.step();
-        out.spring_stays_zero = out.spring_stays_zero && sim.store.wall_history[0][0].rolling_spring == Vec3::Zero();
+        out.spring_stays_zero = out.spring_stays_zero && sim.wall_contacts.history_of(0, 0).rolling_spring == Vec3::Zero();
         if (k == n1) v1 = sim.store.v[0].x();
         if (k < n1) continue;
         // the wall contact evaluated once more, on a copy of its history, to read its rolling torque
-        WallHistory h = sim.store.wall_history[0][0];
+        WallHistory h = sim.wall_contacts.history_of(0, 0);
         PairState s;
         REQUIRE(wall_pair_state(sim.store, 0, sim.walls[0], h, s));
         const ContactForce f = evaluate_contact<Law>(s, sim.wall_params, sim.dt, h);

@@ -56,7 +56,7 @@ struct WetPlaneSim {
     void compute_forces()
     {
         sim.compute_forces();
-        apply_wall_bridges(sim.store, sim.walls, bridges);
+        apply_wall_bridges(sim.store, sim.walls, sim.wall_contacts, bridges);
     }
     void step()
     {
@@ -111,7 +111,7 @@ TEST_CASE("A wet sphere's bridge with a flat mesh forms, pulls and ruptures as i
         worst = std::max(worst, (plane.sim.store.force[0] - mesh.store.force[0]).norm());
         if (mesh.slots() == 1 && !mesh.contacts.slots_of(0)->front().history.touching)
             pull = std::max(pull, -mesh.store.force[0].z());  // the bridge's pull while apart
-        if (ruptured_plane < 0 && !plane.sim.store.wall_history[0][0].wet) ruptured_plane = k;
+        if (ruptured_plane < 0 && !plane.sim.wall_contacts.history_of(0, 0).wet) ruptured_plane = k;
         if (ruptured_mesh < 0 && mesh.slots() == 0) ruptured_mesh = k;
     }
     CHECK(ruptured_plane > 0);

@@ -103,7 +103,7 @@ TEST_CASE("A sphere sliding and rolling over the edges of a flat mesh feels the 
         REQUIRE(slots->size() == 1);  // one contact throughout, however many triangles are near
         REQUIRE((*slots)[0].mesh == 0);
         worst_spring = std::max(worst_spring, ((*slots)[0].history.tangential_spring -
-                                               plane.store.wall_history[0][0].tangential_spring).norm());
+                                               plane.wall_contacts.history_of(0, 0).tangential_spring).norm());
     }
     INFO("travelled to " << mesh.store.x[0].transpose());
     CHECK(mesh.store.x[0].x() > 0.0);  // it did cross the middle of the mesh

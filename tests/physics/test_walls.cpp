@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <unordered_map>
+#include <vector>
 
 using namespace wetdem;
 using namespace wetdem::physics;
@@ -111,13 +113,13 @@ TEST_CASE("Wall contact history builds up while touching and is reset when the p
     bool loaded = false;
     for (int k = 0; k < 400; ++k) {
         sim.step();
-        const WallHistory& h = sim.store.wall_history[0][0];
+        const WallHistory h = sim.wall_contacts.history_of(0, 0);
         if (h.touching && h.tangential_spring.norm() > 0.0) loaded = true;
-        CHECK_FALSE(sim.store.wall_history[0][1].touching);
+        CHECK_FALSE(sim.wall_contacts.history_of(0, 1).touching);
     }
     CHECK(loaded);
     REQUIRE(sim.store.x[0].z() > k_radius);  // bounced off
-    const WallHistory& h = sim.store.wall_history[0][0];
+    const WallHistory h = sim.wall_contacts.history_of(0, 0);
     CHECK_FALSE(h.touching);
     CHECK(h.tangential_spring == Vec3::Zero());
     CHECK(h.rolling_spring == Vec3::Zero());
@@ -187,4 +189,33 @@ TEST_CASE("A sphere resting on the shell of a drum turning at 1 RPM is carried a
         CHECK(mean_deviation.norm() < 0.01 * carried_speed);
         CHECK_THAT(carried_speed, WithinRel(k_one_rpm * (k_drum_radius - k_radius), 0.001));
     }
+}
+
+TEST_CASE("The wall candidates are the pairs within the margin of a wall and every bridge, however far its particle is",
+          "[physics]")
+{
+    const double margin = 0.5e-3;
+    const std::vector<Wall> walls{make_plane_wall(Vec3::Zero(), Vec3::UnitZ()), make_plane_wall(Vec3(0.0, 0.0, 0.01), -Vec3::UnitZ())};
+    ParticleStore s;
+    s.add_owned(7, Vec3(0.0, 0.0, k_radius + 0.3e-3), Vec3::Zero(), Vec3::Zero(), k_radius, sphere_mass(), sphere_inertia());
+    s.add_owned(8, Vec3(0.01, 0.0, k_radius + 0.9e-3), Vec3::Zero(), Vec3::Zero(), k_radius, sphere_mass(), sphere_inertia());
+    const std::unordered_map<GlobalId, std::uint32_t> owned{{7, 0}, {8, 1}};
+    WallContactStore contacts;
+    find_wall_candidates(s, walls, margin, owned, contacts);
+    CHECK(contacts.candidates() == std::vector<WallCandidate>{{0, 0}});  // 8 is beyond the margin, both far from the ceiling
+    // 8's bridge with the floor, from when it touched: it stays a candidate beyond the margin
+    WallHistory bridge;
+    bridge.wet = true;
+    bridge.share_first = 1e-10;
+    contacts.save_engaged(s);
+    contacts.adopt({{8, 0, bridge}});
+    find_wall_candidates(s, walls, margin, owned, contacts);
+    CHECK(contacts.candidates() == std::vector<WallCandidate>{{0, 0}, {1, 0}});
+    CHECK(contacts.history_of(1, 0).wet);
+    // a touching contact that is beyond the margin at a rebuild is no candidate: it has opened
+    contacts.histories()[1] = WallHistory{};
+    contacts.histories()[1].touching = true;
+    contacts.save_engaged(s);
+    find_wall_candidates(s, walls, margin, owned, contacts);
+    CHECK(contacts.candidates() == std::vector<WallCandidate>{{0, 0}});
 }

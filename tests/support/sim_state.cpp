@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 namespace wetdem::testing {
 
@@ -41,12 +42,24 @@ bool same(const ContactHistory& a, const ContactHistory& b)
 
 bool same(const ParticleState& a, const ParticleState& b)
 {
-    if (a.gid != b.gid || !same(a.x, b.x) || !same(a.v, b.v) || !same(a.omega, b.omega) ||
-        !same_bits(a.film, b.film))
-        return false;
-    for (int w = 0; w < k_max_walls; ++w)
-        if (!same(a.walls[w], b.walls[w])) return false;
-    return true;
+    return a.gid == b.gid && same(a.x, b.x) && same(a.v, b.v) && same(a.omega, b.omega) && same_bits(a.film, b.film);
+}
+
+bool same(const WallContactState& a, const WallContactState& b)
+{
+    return a.particle == b.particle && a.wall == b.wall && same(a.history, b.history);
+}
+
+/// The particle id of the first wall contact that differs between a and b (one list may be
+/// shorter), or none.
+std::optional<GlobalId> first_wall_contact_difference(const RunState& a, const RunState& b)
+{
+    const std::vector<WallContactState>&x = a.wall_contacts, &y = b.wall_contacts;
+    const std::size_t common = std::min(x.size(), y.size());
+    for (std::size_t k = 0; k < common; ++k)
+        if (!same(x[k], y[k])) return std::min(x[k].particle, y[k].particle);
+    if (x.size() != y.size()) return (x.size() > common ? x : y)[common].particle;
+    return std::nullopt;
 }
 
 bool same(const ContactState& a, const ContactState& b)
@@ -67,27 +80,40 @@ RunState gather_state(const drivers::Simulation& sim)
         p.v = s.v[i];
         p.omega = s.omega[i];
         p.film = s.film[i];
-        p.walls = s.wall_history[i];
         append(particles, p);
     }
     for (const auto& [key, history] : touching_contacts(sim)) append(contacts, ContactState{key.first, key.second, history});
+    std::vector<std::byte> wall_contacts;
+    for (const WallHistoryRecord& r : sim.wall_contacts().engaged_records(s))
+        append(wall_contacts, WallContactState{r.particle, r.wall, r.history});
     RunState state;
     state.particles = unpack_all<ParticleState>(parallel::gather_bytes(particles, 0, sim.comm()));
     state.contacts = unpack_all<ContactState>(parallel::gather_bytes(contacts, 0, sim.comm()));
+    state.wall_contacts = unpack_all<WallContactState>(parallel::gather_bytes(wall_contacts, 0, sim.comm()));
     std::sort(state.particles.begin(), state.particles.end(),
               [](const ParticleState& a, const ParticleState& b) { return a.gid < b.gid; });
     std::sort(state.contacts.begin(), state.contacts.end(), [](const ContactState& a, const ContactState& b) {
         return a.first != b.first ? a.first < b.first : a.second < b.second;
+    });
+    std::sort(state.wall_contacts.begin(), state.wall_contacts.end(), [](const WallContactState& a, const WallContactState& b) {
+        return a.particle != b.particle ? a.particle < b.particle : a.wall < b.wall;
     });
     return state;
 }
 
 long first_particle_difference(const RunState& a, const RunState& b)
 {
-    if (a.particles.size() != b.particles.size()) return 0;
-    for (std::size_t k = 0; k < a.particles.size(); ++k)
-        if (!same(a.particles[k], b.particles[k])) return static_cast<long>(k);
-    return -1;
+    if (a.particles.size() != b.particles.size() || a.particles.empty()) return a.particles.size() == b.particles.size() ? -1 : 0;
+    std::size_t first = a.particles.size();
+    for (std::size_t k = 0; k < a.particles.size() && first == a.particles.size(); ++k)
+        if (!same(a.particles[k], b.particles[k])) first = k;
+    if (const std::optional<GlobalId> id = first_wall_contact_difference(a, b)) {
+        const auto at = std::lower_bound(a.particles.begin(), a.particles.end(), *id,
+                                         [](const ParticleState& p, GlobalId gid) { return p.gid < gid; });
+        const auto holder = static_cast<std::size_t>(at - a.particles.begin());  // of a wall contact of no particle: the last
+        first = std::min(first, std::min(holder, a.particles.size() - 1));
+    }
+    return first == a.particles.size() ? -1 : static_cast<long>(first);
 }
 
 long first_contact_difference(const RunState& a, const RunState& b)

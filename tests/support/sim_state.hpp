@@ -14,7 +14,13 @@ struct ParticleState {
     GlobalId gid;
     Vec3 x, v, omega;
     double film;
-    WallHistorySet walls;
+};
+
+/// An engaged contact of a particle with a wall (every other one is clear).
+struct WallContactState {
+    GlobalId particle;
+    std::uint32_t wall;
+    ContactHistory history;
 };
 
 struct ContactState {
@@ -25,12 +31,14 @@ struct ContactState {
 struct RunState {
     std::vector<ParticleState> particles;  ///< sorted by gid (rank 0 only)
     std::vector<ContactState> contacts;    ///< live contacts of owned particles, each once, sorted (rank 0 only)
+    std::vector<WallContactState> wall_contacts;  ///< engaged wall contacts, sorted by particle then wall (rank 0 only)
 };
 
 /// Collective over sim.comm(); the result is filled on rank 0 of that communicator.
 RunState gather_state(const drivers::Simulation& sim);
 
-/// Index of the first particle whose state differs in any bit, or -1; also -1 for contacts.
+/// Index of the first particle whose state (its wall contacts included) differs in any bit, or
+/// -1; also -1 for contacts.
 long first_particle_difference(const RunState& a, const RunState& b);
 long first_contact_difference(const RunState& a, const RunState& b);
 
