@@ -79,6 +79,7 @@ std::size_t ContactStore::take_back(const ParticleStore& store, const NeighborLi
 {
     // the pool is filled in pair order: the pair loop reads it front to back
     histories_.reset(list.num_pairs());
+    histories_.reserve_more(saved_.size());  // at most every saved contact comes back
     std::size_t listed_bridges = 0;
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const std::uint32_t* r = saved_index_.find(key_of(p, store, list));

@@ -54,6 +54,13 @@ public:
         }
         return pool_[slot_[p]];
     }
+    /// Makes room for `more` slots to be claimed, with a quarter to spare (not the doubling of
+    /// one claim at a time, which could leave the pool twice the size it needs).
+    void reserve_more(std::size_t more)
+    {
+        const std::size_t need = pool_.size() + more;
+        if (need > pool_.capacity()) pool_.reserve(need + need / 4);
+    }
     /// Pair p takes `history` (a slot of its own appended). \pre p has no slot
     void append(std::size_t p, const ContactHistory& history)
     {

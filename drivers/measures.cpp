@@ -124,6 +124,9 @@ std::vector<io::SnapshotContact> snapshot_contacts(const Simulation& sim)
     const NeighborList& list = sim.neighbor_list();
     const physics::PairResults& results = sim.pair_results();
     std::vector<io::SnapshotContact> out;
+    std::size_t count = 0;  // counted first: the rows of every contact at once, sized exactly
+    for (std::size_t p = 0; p < list.num_pairs(); ++p) count += histories(sim)[p].engaged() && !s.is_ghost(list.first[p]);
+    out.reserve(count);
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         const ContactHistory& h = histories(sim)[p];
         const std::uint32_t i = list.first[p], j = list.second[p];

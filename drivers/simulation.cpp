@@ -18,17 +18,18 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 namespace wetdem::drivers {
 
 Simulation::Simulation(const io::SimulationSpec& spec, MPI_Comm comm) : Simulation(spec, make_initial_particles(spec), comm) {}
 
-Simulation::Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm)
+Simulation::Simulation(const io::SimulationSpec& spec, std::vector<io::ParticleRecord> particles, MPI_Comm comm)
     : spec_(spec), comm_(comm), dt_(spec.time.dt), model_(make_contact_model(spec)), liquid_(make_liquid_model(spec)),
       wall_bridges_(make_wall_bridge_model(spec, liquid_)), walls_(make_walls(spec))
 {
     set_up_species();
-    initialise(particles);
+    initialise(std::move(particles));
 }
 
 Simulation::Simulation(const io::SimulationSpec& spec, const io::CheckpointState& state, MPI_Comm comm)
@@ -50,7 +51,7 @@ void Simulation::set_up_species()
     for (const io::SpeciesSpec& sp : spec_.species) liquid_step_.species_bridges.push_back(sp.bridges ? 1 : 0);
 }
 
-void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
+void Simulation::initialise(std::vector<io::ParticleRecord> particles)
 {
     const double r_max = grid_radius(spec_, max_radius(particles));
     set_up_grid(r_max);
@@ -86,6 +87,7 @@ void Simulation::initialise(const std::vector<io::ParticleRecord>& particles)
         const double film = !liquid_ ? 0.0 : (p.has_film ? p.film : film_fraction[p.species] * volume);
         store_.add_owned(p.id, x, p.v, p.omega, p.radius, m, solid_sphere_inertia(m, p.radius), film, p.species);
     }
+    std::vector<io::ParticleRecord>().swap(particles);  // every rank read all of them: gone before the first list
     census_ = parallel::take_census(store_, comm_);
     rebuild(false);
     liquid_initial_ = total_liquid(*this).total();

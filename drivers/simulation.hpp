@@ -57,8 +57,9 @@ public:
     /// its cells. Collective. \throws io::CaseError on bad input (identically on all ranks).
     Simulation(const io::SimulationSpec& spec, MPI_Comm comm);
 
-    /// As above, from an explicit particle list (tests, CSV restarts).
-    Simulation(const io::SimulationSpec& spec, const std::vector<io::ParticleRecord>& particles, MPI_Comm comm);
+    /// As above, from an explicit particle list (tests, CSV restarts); freed once the particles
+    /// are in the store.
+    Simulation(const io::SimulationSpec& spec, std::vector<io::ParticleRecord> particles, MPI_Comm comm);
 
     /// Resumes a run from a checkpoint (io::read_checkpoint: each rank holds any slab of the
     /// particles and of the contacts). The forces of the last step come from the checkpoint, so
@@ -180,7 +181,7 @@ private:
     /// The mesh slots of the owned particles that stay (dest[i] this rank) and of those that
     /// arrive from other ranks (collective when there are meshes). \pre the store is as binned.
     [[nodiscard]] std::vector<physics::MeshSlotRecord> send_mesh_slots(const std::vector<int>& dest);
-    void initialise(const std::vector<io::ParticleRecord>& particles);
+    void initialise(std::vector<io::ParticleRecord> particles);
     void restore(const io::CheckpointState& state);
     void restore_mesh_contacts(const io::CheckpointState& state);
     void rebuild(bool repartition);

@@ -40,8 +40,9 @@ constexpr const char* k_units = "SI: m, s, kg, N, N m, kg m^2; liquid volumes m^
 constexpr const char* k_random_state =
     "none: every random number is a pure function of (init.seed, particle id, stream), see core/keyed_random.hpp";
 
-// ---- rows as plain bytes (ContactHistory holds Eigen vectors, which are not trivially copyable) ----
+// ---- contact histories as the datasets store them ----
 
+/// The bytes of one history in a file (the size bound of a new file).
 struct PlainHistory {
     double tangential[3];
     double rolling[3];
@@ -50,20 +51,13 @@ struct PlainHistory {
     std::uint8_t flags;
 };
 
-PlainHistory plain(const ContactHistory& h)
+/// The flags dataset's bits of a history: 1 touching, 2 wet, 4 formed_dry.
+std::uint8_t flag_bits(const ContactHistory& h)
 {
-    PlainHistory p{};
-    for (int c = 0; c < 3; ++c) {
-        p.tangential[c] = h.tangential_spring[c];
-        p.rolling[c] = h.rolling_spring[c];
-    }
-    p.share_first = h.share_first;
-    p.share_second = h.share_second;
-    p.flags = static_cast<std::uint8_t>((h.touching ? 1 : 0) | (h.wet ? 2 : 0) | (h.formed_dry ? 4 : 0));
-    return p;
+    return static_cast<std::uint8_t>((h.touching ? 1 : 0) | (h.wet ? 2 : 0) | (h.formed_dry ? 4 : 0));
 }
 
-/// The history members of `n_per_row` histories per row, as the datasets store them.
+/// The history members of histories read from a file, as the datasets store them.
 struct HistoryColumns {
     std::vector<double> tangential, rolling, share_first, share_second;
     std::vector<std::uint8_t> flags;
@@ -74,14 +68,6 @@ struct HistoryColumns {
         share_first.resize(histories);
         share_second.resize(histories);
         flags.resize(histories);
-    }
-    void set(std::size_t k, const PlainHistory& h)
-    {
-        std::memcpy(&tangential[3 * k], h.tangential, sizeof h.tangential);
-        std::memcpy(&rolling[3 * k], h.rolling, sizeof h.rolling);
-        share_first[k] = h.share_first;
-        share_second[k] = h.share_second;
-        flags[k] = h.flags;
     }
     [[nodiscard]] ContactHistory get(std::size_t k) const
     {
@@ -104,16 +90,36 @@ RowBlock rows_on_root(std::uint64_t total, MPI_Comm comm)
     return RowBlock{root_rank ? 0 : total, root_rank ? total : 0, total};
 }
 
-void write_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& shape, const HistoryColumns& c, MPI_Comm comm,
-                     h5::H5Status& status)
+/// Writes the five history datasets of group g in the order of `order`, one member at a time: a
+/// member's values are made, put in order, written and freed before the next is made, so the
+/// histories are never all copied at once. `count` histories of this rank, `per_record` of them
+/// per record of `order` (walls: one per wall); for_each(fn) calls fn(k, history) for the
+/// histories to write, k their index; the others are written clear (zeros). Collective.
+template <class ForEach>
+void write_ordered_histories(hid_t g, const KeyOrder& order, const std::vector<hsize_t>& shape, std::size_t count,
+                             std::size_t per_record, ForEach&& for_each, MPI_Comm comm, h5::H5Status& status)
 {
+    const auto member = [&](std::size_t width, auto value_of) {
+        using T = decltype(value_of(ContactHistory{}, 0));
+        std::vector<T> local(count * width, T{});
+        for_each([&](std::size_t k, const ContactHistory& h) {
+            for (std::size_t c = 0; c < width; ++c) local[k * width + c] = value_of(h, c);
+        });
+        return order.apply(local, per_record * width);
+    };
+    const RowBlock& rows = order.block();
     std::vector<hsize_t> vec = shape;
     vec.push_back(3);
-    h5::write_rows(g, "tangential_spring", rows, vec, c.tangential.data(), "m", comm, status);
-    h5::write_rows(g, "rolling_spring", rows, vec, c.rolling.data(), "rad", comm, status);
-    h5::write_rows(g, "share_first", rows, shape, c.share_first.data(), "m^3", comm, status);
-    h5::write_rows(g, "share_second", rows, shape, c.share_second.data(), "m^3", comm, status);
-    h5::write_rows(g, "flags", rows, shape, c.flags.data(), "bit 0 touching, bit 1 wet, bit 2 formed_dry", comm, status);
+    h5::write_rows(g, "tangential_spring", rows, vec,
+                   member(3, [](const ContactHistory& h, std::size_t c) { return h.tangential_spring[c]; }).data(), "m", comm, status);
+    h5::write_rows(g, "rolling_spring", rows, vec,
+                   member(3, [](const ContactHistory& h, std::size_t c) { return h.rolling_spring[c]; }).data(), "rad", comm, status);
+    h5::write_rows(g, "share_first", rows, shape,
+                   member(1, [](const ContactHistory& h, std::size_t) { return h.share_first; }).data(), "m^3", comm, status);
+    h5::write_rows(g, "share_second", rows, shape,
+                   member(1, [](const ContactHistory& h, std::size_t) { return h.share_second; }).data(), "m^3", comm, status);
+    h5::write_rows(g, "flags", rows, shape, member(1, [](const ContactHistory& h, std::size_t) { return flag_bits(h); }).data(),
+                   "bit 0 touching, bit 1 wet, bit 2 formed_dry", comm, status);
 }
 
 void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& shape, HistoryColumns& c, MPI_Comm comm,
@@ -128,16 +134,16 @@ void read_histories(hid_t g, const RowBlock& rows, const std::vector<hsize_t>& s
     h5::read_rows(g, "flags", rows, shape, c.flags.data(), comm, status);
 }
 
-/// Group `name` of keyed histories (contacts, mesh contacts): ids (rows x width) uint64 and the
-/// history datasets, this rank's block `rows`, in that order: make_ids() and make_histories()
-/// return them in row order, and the ids are freed before the histories are made.
-template <class MakeIds, class MakeHistories>
-void write_keyed_histories(hid_t root, const char* name, const RowBlock& rows, hsize_t width, MakeIds&& make_ids,
-                           MakeHistories&& make_histories, const char* id_units, MPI_Comm comm, h5::H5Status& status)
+/// Group `name` of keyed histories (contacts, mesh contacts) in the order of `order`: ids
+/// (rows x width) uint64, which make_ids() returns in row order (freed before the histories are
+/// made), then the `count` histories of for_each (write_ordered_histories). Collective.
+template <class MakeIds, class ForEach>
+void write_keyed_histories(hid_t root, const char* name, const KeyOrder& order, hsize_t width, MakeIds&& make_ids,
+                           std::size_t count, ForEach&& for_each, const char* id_units, MPI_Comm comm, h5::H5Status& status)
 {
     h5::Handle g = h5::create_group(root, name, status);
-    h5::write_rows(g.get(), "ids", rows, {width}, make_ids().data(), id_units, comm, status);
-    write_histories(g.get(), rows, {}, make_histories(), comm, status);
+    h5::write_rows(g.get(), "ids", order.block(), {width}, make_ids().data(), id_units, comm, status);
+    write_ordered_histories(g.get(), order, {}, count, 1, for_each, comm, status);
 }
 
 /// fn(lower id, higher id, history) for each contact to write: the live ones, else state.contacts.
@@ -175,24 +181,6 @@ std::vector<std::pair<std::string, std::vector<hsize_t>>> wall_history_datasets(
             {g + "share_second", {walls}}, {g + "flags", {walls}}};
 }
 
-/// `local` (per_record histories for each of this rank's records, in record order) in the id
-/// order of `order`; each member of `local` is freed as soon as it is moved. Collective.
-HistoryColumns ordered(const KeyOrder& order, HistoryColumns&& local, std::size_t per_record)
-{
-    const auto move_member = [&order](auto& member, std::size_t per) {
-        auto sorted = order.apply(member, per);
-        std::remove_reference_t<decltype(member)>().swap(member);
-        return sorted;
-    };
-    HistoryColumns out;
-    out.tangential = move_member(local.tangential, 3 * per_record);
-    out.rolling = move_member(local.rolling, 3 * per_record);
-    out.share_first = move_member(local.share_first, per_record);
-    out.share_second = move_member(local.share_second, per_record);
-    out.flags = move_member(local.flags, per_record);
-    return out;
-}
-
 /// Writes the history of every owned particle of `particles` with each of the `walls` walls (a
 /// pair of `engaged` takes its history, every other one the clear history of a pair that has
 /// never touched: zeros) as the wall_history datasets of group g, in the id order of `order`.
@@ -200,23 +188,24 @@ HistoryColumns ordered(const KeyOrder& order, HistoryColumns&& local, std::size_
 void write_wall_histories(hid_t g, const ParticleStore& particles, const std::vector<WallHistoryRecord>& engaged,
                           std::size_t walls, const KeyOrder& order, MPI_Comm comm, h5::H5Status& status)
 {
+    // the local index of each engaged contact's particle (a map of those particles' ids only)
     const std::size_t owned = particles.num_owned();
-    std::unordered_map<GlobalId, std::size_t> slot;
-    if (!engaged.empty())
-        for (std::size_t i = 0; i < owned; ++i) slot[particles.gid[i]] = i;
-    HistoryColumns local;
-    local.resize(owned * walls);  // zeros: plain(WallHistory{})
-    for (const WallHistoryRecord& r : engaged) {
-        const auto it = slot.find(r.particle);
-        if (it == slot.end() || r.wall >= walls) {
+    std::unordered_map<GlobalId, std::size_t> index_of;
+    for (const WallHistoryRecord& r : engaged) index_of.emplace(r.particle, owned);  // owned: not found
+    for (std::size_t i = 0; i < owned && !index_of.empty(); ++i)
+        if (const auto it = index_of.find(particles.gid[i]); it != index_of.end()) it->second = i;
+    for (const WallHistoryRecord& r : engaged)
+        if (index_of.at(r.particle) == owned || r.wall >= walls)
             status.fail("the wall contact of particle " + std::to_string(r.particle) + " with wall " + std::to_string(r.wall) +
                         " names no owned particle or no wall of the case");
-            continue;
-        }
-        local.set(it->second * walls + r.wall, plain(r.history));
-    }
     h5::Handle w = h5::create_group(g, k_wall_history_group, status);
-    write_histories(w.get(), order.block(), {walls}, ordered(order, std::move(local), walls), comm, status);
+    write_ordered_histories(
+        w.get(), order, {walls}, owned * walls, walls,
+        [&](auto&& fn) {
+            for (const WallHistoryRecord& r : engaged)
+                if (const std::size_t i = index_of.at(r.particle); i != owned && r.wall < walls) fn(i * walls + r.wall, r.history);
+        },
+        comm, status);
 }
 
 /// This rank's rows (block `rows`) of the wall_history datasets of group g: `walls` histories per
@@ -567,19 +556,17 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         write_wall_histories(g.get(), particles, state.wall_contacts, walls, p, comm, status);
     }
     write_keyed_histories(
-        root, "contacts", cb, 2,
+        root, "contacts", c, 2,
         [&] {
             std::vector<std::uint64_t> ids;
             ids.reserve(2 * n_contacts);
             for_each_contact(state, [&ids](GlobalId a, GlobalId b, const ContactHistory&) { ids.insert(ids.end(), {a, b}); });
             return c.apply(ids, 2);
         },
-        [&] {
-            HistoryColumns hist;
-            hist.resize(n_contacts);
+        n_contacts,
+        [&](auto&& fn) {
             std::size_t k = 0;
-            for_each_contact(state, [&](GlobalId, GlobalId, const ContactHistory& h) { hist.set(k++, plain(h)); });
-            return ordered(c, std::move(hist), 1);
+            for_each_contact(state, [&](GlobalId, GlobalId, const ContactHistory& h) { fn(k++, h); });
         },
         "", comm, status);
     if (mc) {
@@ -587,7 +574,7 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
         h5::write_attribute(root, "mesh_contacts", static_cast<std::uint64_t>(mb.total), status);
         const std::vector<MeshContactRecord>& records = state.mesh_contacts;
         write_keyed_histories(
-            root, "mesh_contacts", mb, 4,
+            root, "mesh_contacts", *mc, 4,
             [&] {
                 std::vector<std::uint64_t> ids(4 * records.size());
                 for (std::size_t k = 0; k < records.size(); ++k) {
@@ -598,11 +585,9 @@ void write_checkpoint(const std::string& path, const CheckpointState& state, MPI
                 }
                 return mc->apply(ids, 4);
             },
-            [&] {
-                HistoryColumns hist;
-                hist.resize(records.size());
-                for (std::size_t k = 0; k < records.size(); ++k) hist.set(k, plain(records[k].history));
-                return ordered(*mc, std::move(hist), 1);
+            records.size(),
+            [&](auto&& fn) {
+                for (std::size_t k = 0; k < records.size(); ++k) fn(k, records[k].history);
             },
             "particle id, slot index, mesh, triangle", comm, status);
     }

@@ -52,8 +52,10 @@ struct Arrival {
 
 KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(comm), records_(keys.size())
 {
+    // Each buffer below is sized exactly and freed as soon as it is used: the plan is made for
+    // every particle and every contact of a snapshot or checkpoint at once.
     const auto n_ranks = static_cast<std::size_t>(parallel::size(comm));
-    const std::vector<std::size_t> dest = bucket_ranks(keys, comm);
+    std::vector<std::size_t> dest = bucket_ranks(keys, comm);
     send_count_.assign(n_ranks, 0);
     for (const std::size_t d : dest) ++send_count_[d];
     send_order_.resize(records_);
@@ -61,14 +63,20 @@ KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(com
     std::stable_sort(send_order_.begin(), send_order_.end(), [&dest](std::size_t a, std::size_t b) { return dest[a] < dest[b]; });
 
     std::vector<std::vector<std::byte>> send(n_ranks);
+    for (std::size_t r = 0; r < n_ranks; ++r) send[r].reserve(send_count_[r] * sizeof(OrderKey));
     for (const std::size_t k : send_order_) {
         auto& buf = send[dest[k]];
         const auto* p = reinterpret_cast<const std::byte*>(&keys[k]);
         buf.insert(buf.end(), p, p + sizeof(OrderKey));
     }
-    const auto received = n_ranks == 1 ? send : parallel::exchange_bytes(send, comm);
+    std::vector<std::size_t>().swap(dest);
+    std::vector<std::vector<std::byte>> received = n_ranks == 1 ? std::move(send) : parallel::exchange_bytes(send, comm);
+    std::vector<std::vector<std::byte>>().swap(send);
 
+    std::size_t n_received = 0;
+    for (const auto& buf : received) n_received += buf.size() / sizeof(OrderKey);
     std::vector<Arrival> arrivals;
+    arrivals.reserve(n_received);
     for (std::size_t r = 0; r < received.size(); ++r) {
         const std::size_t n = received[r].size() / sizeof(OrderKey);
         for (std::size_t j = 0; j < n; ++j) {
@@ -78,18 +86,22 @@ KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(com
             a.source_slot = j;
             arrivals.push_back(a);
         }
+        std::vector<std::byte>().swap(received[r]);
     }
     std::vector<std::size_t> by_key(arrivals.size());
     std::iota(by_key.begin(), by_key.end(), std::size_t{0});
     std::sort(by_key.begin(), by_key.end(), [&arrivals](std::size_t a, std::size_t b) { return arrivals[a] < arrivals[b]; });
     place_.resize(arrivals.size());
     for (std::size_t row = 0; row < by_key.size(); ++row) place_[by_key[row]] = row;
+    const std::size_t n_arrived = arrivals.size();
+    std::vector<Arrival>().swap(arrivals);
+    std::vector<std::size_t>().swap(by_key);
 
     const int me = parallel::rank(comm);
     std::vector<unsigned long long> counts(n_ranks, 0);
-    counts[static_cast<std::size_t>(me)] = arrivals.size();
+    counts[static_cast<std::size_t>(me)] = n_arrived;
     parallel::allreduce(counts, parallel::Op::Sum, comm);  // an allgather of one number per rank
-    block_.count = arrivals.size();
+    block_.count = n_arrived;
     for (std::size_t r = 0; r < n_ranks; ++r) {
         if (r < static_cast<std::size_t>(me)) block_.offset += counts[r];
         block_.total += counts[r];

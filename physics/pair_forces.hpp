@@ -304,10 +304,17 @@ void evaluate_pairs(const ParticleStore& s, const NeighborList& list, const Cell
 
     // every touching pair gets a history slot (a pair that may be engaged has one already), and
     // with it its share lines
-    for (std::size_t c = 0; c < n_touching; ++c)
-        if (!history.has_slot(touching[c])) history.claim(touching[c]);
+    std::size_t claims = 0;
+    for (std::size_t c = 0; c < n_touching; ++c) claims += !history.has_slot(touching[c]);
+    if (claims != 0) {
+        history.reserve_more(claims);
+        for (std::size_t c = 0; c < n_touching; ++c)
+            if (!history.has_slot(touching[c])) history.claim(touching[c]);
+    }
     a.hist = history.pool();
-    results.share.resize(PairResults::first_line(static_cast<std::uint32_t>(history.num_held())));
+    const std::size_t lines = PairResults::first_line(static_cast<std::uint32_t>(history.num_held()));
+    if (lines > results.share.capacity()) results.share.reserve(lines + lines / 4);  // as the pool: a quarter to spare
+    results.share.resize(lines);
     a.share = results.share.data();
 
     // 1b. the contacts of the apart pairs that may be engaged open; the bridged ones kept
