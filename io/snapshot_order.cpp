@@ -37,17 +37,6 @@ std::vector<std::size_t> bucket_ranks(const std::vector<OrderKey>& keys, MPI_Com
     return dest;
 }
 
-/// A received key and where it came from: the order of equal keys.
-struct Arrival {
-    OrderKey key;
-    std::uint64_t source_rank, source_slot;
-    bool operator<(const Arrival& o) const noexcept
-    {
-        if (!(key == o.key)) return key < o.key;
-        return source_rank != o.source_rank ? source_rank < o.source_rank : source_slot < o.source_slot;
-    }
-};
-
 }  // namespace
 
 KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(comm), records_(keys.size())
@@ -58,9 +47,12 @@ KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(com
     std::vector<std::size_t> dest = bucket_ranks(keys, comm);
     send_count_.assign(n_ranks, 0);
     for (const std::size_t d : dest) ++send_count_[d];
-    send_order_.resize(records_);
-    std::iota(send_order_.begin(), send_order_.end(), std::size_t{0});
-    std::stable_sort(send_order_.begin(), send_order_.end(), [&dest](std::size_t a, std::size_t b) { return dest[a] < dest[b]; });
+    send_order_.resize(records_);  // the records by destination rank, in record order (a counting sort)
+    {
+        std::vector<std::size_t> next(n_ranks, 0);
+        for (std::size_t r = 1; r < n_ranks; ++r) next[r] = next[r - 1] + send_count_[r - 1];
+        for (std::size_t k = 0; k < records_; ++k) send_order_[next[dest[k]]++] = k;
+    }
 
     std::vector<std::vector<std::byte>> send(n_ranks);
     for (std::size_t r = 0; r < n_ranks; ++r) send[r].reserve(send_count_[r] * sizeof(OrderKey));
@@ -73,28 +65,25 @@ KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(com
     std::vector<std::vector<std::byte>> received = n_ranks == 1 ? std::move(send) : parallel::exchange_bytes(send, comm);
     std::vector<std::vector<std::byte>>().swap(send);
 
-    std::size_t n_received = 0;
-    for (const auto& buf : received) n_received += buf.size() / sizeof(OrderKey);
-    std::vector<Arrival> arrivals;
-    arrivals.reserve(n_received);
-    for (std::size_t r = 0; r < received.size(); ++r) {
-        const std::size_t n = received[r].size() / sizeof(OrderKey);
-        for (std::size_t j = 0; j < n; ++j) {
-            Arrival a{};
-            std::memcpy(&a.key, received[r].data() + j * sizeof(OrderKey), sizeof(OrderKey));
-            a.source_rank = r;
-            a.source_slot = j;
-            arrivals.push_back(a);
-        }
-        std::vector<std::byte>().swap(received[r]);
+    // the keys as received, sources in rank order, each in its send order: ordering equal keys by
+    // their place here orders them by the rank and index of the record that holds them
+    std::size_t n_arrived = 0;
+    for (const auto& buf : received) n_arrived += buf.size() / sizeof(OrderKey);
+    std::vector<OrderKey> arrived(n_arrived);
+    std::size_t next_key = 0;
+    for (auto& buf : received) {
+        std::memcpy(static_cast<void*>(arrived.data() + next_key), buf.data(), buf.size());
+        next_key += buf.size() / sizeof(OrderKey);
+        std::vector<std::byte>().swap(buf);
     }
-    std::vector<std::size_t> by_key(arrivals.size());
+    std::vector<std::size_t> by_key(n_arrived);
     std::iota(by_key.begin(), by_key.end(), std::size_t{0});
-    std::sort(by_key.begin(), by_key.end(), [&arrivals](std::size_t a, std::size_t b) { return arrivals[a] < arrivals[b]; });
-    place_.resize(arrivals.size());
-    for (std::size_t row = 0; row < by_key.size(); ++row) place_[by_key[row]] = row;
-    const std::size_t n_arrived = arrivals.size();
-    std::vector<Arrival>().swap(arrivals);
+    std::sort(by_key.begin(), by_key.end(), [&arrived](std::size_t a, std::size_t b) {
+        return arrived[a] < arrived[b] || (arrived[a] == arrived[b] && a < b);
+    });
+    std::vector<OrderKey>().swap(arrived);
+    place_.resize(n_arrived);
+    for (std::size_t row = 0; row < n_arrived; ++row) place_[by_key[row]] = row;
     std::vector<std::size_t>().swap(by_key);
 
     const int me = parallel::rank(comm);
