@@ -8,7 +8,7 @@
 // also keeps its incident pairs sorted by the partner's global id: summing pair results in that
 // order makes a particle's force independent of storage order and of the decomposition. Each
 // pair also knows the incidence entry of each of its ends (slot_first, slot_second), so a pair
-// loop can write a result straight to the place where the owned particle's sum reads it.
+// loop can tell the owned particle's sum, at that entry, where the pair's result is.
 // The list stays valid while no particle has moved more than skin/2 since the build.
 #include "core/cell_grid.hpp"
 #include "core/particle_store.hpp"
