@@ -72,7 +72,7 @@ KeyOrder::KeyOrder(const std::vector<OrderKey>& keys, MPI_Comm comm) : comm_(com
     std::vector<OrderKey> arrived(n_arrived);
     std::size_t next_key = 0;
     for (auto& buf : received) {
-        std::memcpy(static_cast<void*>(arrived.data() + next_key), buf.data(), buf.size());
+        if (!buf.empty()) std::memcpy(static_cast<void*>(arrived.data() + next_key), buf.data(), buf.size());
         next_key += buf.size() / sizeof(OrderKey);
         std::vector<std::byte>().swap(buf);
     }
