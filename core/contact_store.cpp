@@ -25,9 +25,10 @@ void ContactStore::save_engaged(const ParticleStore& store, const NeighborList& 
     const std::uint32_t* slot = histories_.slots();
     for (std::size_t p = 0; p < list.num_pairs(); ++p) {
         if (!histories_[p].engaged()) continue;
+        const PairKey key = key_of(p, store, list);
         record_of_slot_[slot[p]] = static_cast<std::uint32_t>(saved_.size());
-        saved_index_.assign(key_of(p, store, list), static_cast<std::uint32_t>(saved_.size()));
-        saved_.push_back({key_of(p, store, list), histories_[p]});
+        saved_index_.assign(key, static_cast<std::uint32_t>(saved_.size()));
+        saved_.push_back({key, histories_[p]});
     }
 }
 
